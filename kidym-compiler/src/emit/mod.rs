@@ -1,0 +1,21 @@
+//! Code emission: compiled functions → Rust tokens.
+//!
+//! [`module`] builds the whole `pub mod <model> { ... }` that `kidym::model!` expands to;
+//! [`pretty`] formats tokens for `kidym expand`. Each function is straight-line code: one
+//! `let` per instruction of its [`crate::sym::Program`], named after the model's coordinates
+//! where it can be, generic over the runtime's `Scalar`, without loops, allocation or panics.
+
+mod function;
+mod module;
+
+pub use function::function;
+pub use module::module;
+
+use proc_macro2::TokenStream;
+
+/// Formats generated tokens as Rust source (prettyplease).
+pub fn pretty(tokens: &TokenStream) -> Result<String, String> {
+    let file: syn::File =
+        syn::parse2(tokens.clone()).map_err(|e| format!("generated code does not parse: {e}"))?;
+    Ok(prettyplease::unparse(&file))
+}

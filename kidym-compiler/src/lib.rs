@@ -1,0 +1,27 @@
+//! The kidym compiler, as an ordinary library.
+//!
+//! A model file goes through these modules in order:
+//!
+//! - [`model`]: the TOML schema, the expression language, validation into a typed,
+//!   spanned [`model::Model`], and diagnostics that quote the file;
+//! - [`sym`]: the hash-consed expression DAG, simplification, derivatives, lowering to
+//!   straight-line [`sym::Program`]s and operation counts;
+//! - [`mech`]: the mechanics derived from a model — forward kinematics, velocities,
+//!   symbolic recursive Newton–Euler inverse dynamics, energies and powers;
+//! - [`ik`]: (reserved) analytic inverse kinematics per configuration;
+//! - [`emit`]: programs → Rust tokens (what `kidym::model!` expands to);
+//! - [`eval`]: programs → numbers at run time (the interpreter behind the CLI);
+//! - [`reference`]: an independent numeric Newton–Euler over the typed model, for checks.
+//!
+//! [`compile`] runs the whole pipeline on a model text.
+
+pub mod emit;
+pub mod eval;
+pub mod ik;
+pub mod mech;
+pub mod model;
+pub mod reference;
+pub mod sym;
+
+mod compile;
+pub use compile::{ArgGroup, Compiled, Function, Shape, compile, compile_file};

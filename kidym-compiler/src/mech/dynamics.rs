@@ -1,0 +1,249 @@
+//! Inverse dynamics: symbolic recursive Newton–Euler over the joint tree.
+//!
+//! Every vector lives in the frame of its node. The forward pass carries angular velocity
+//! ω, angular acceleration α and the acceleration `a` of the node origin, with gravity
+//! entered as an upward acceleration of the base (`a₀ = −g`); the backward pass sums force
+//! `F` and moment `N` (about the node origin) from the leaves down, and the drive of a joint
+//! is the component of `N` (revolute) or `F` (prismatic) along its axis. Each node costs a
+//! bounded number of operations, so the generated size grows linearly with the number of
+//! joints (see `tests/op_counts.rs`).
+//!
+//! The elements (springs, dampers, Coulomb friction, rotors) add their terms per coordinate;
+//! given forces enter the node where their body is attached.
+
+use super::Mechanics;
+use super::spatial::{self, V3};
+use crate::model::{ForceFrame, JointKind};
+use crate::sym::{ExprId, Func};
+
+/// Motion of a node, in its own frame.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeMotion {
+    /// Angular velocity.
+    pub omega: V3,
+    /// Angular acceleration.
+    pub alpha: V3,
+    /// Acceleration of the origin (gravity included as a base acceleration).
+    pub acc: V3,
+}
+
+/// A given force and moment acting on a node, in the node's frame.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeLoad {
+    /// The node.
+    pub node: usize,
+    /// Point of application, node frame.
+    pub point: V3,
+    /// Force, node frame.
+    pub force: V3,
+    /// Moment, node frame.
+    pub moment: V3,
+}
+
+impl Mechanics<'_> {
+    /// The forward pass: velocities and accelerations of every node.
+    pub fn node_motions(&mut self) -> Vec<NodeMotion> {
+        let n = self.tree.nodes.len();
+        let mut out: Vec<NodeMotion> = Vec::with_capacity(n);
+        let gravity = self.model.gravity;
+        for k in 0..n {
+            let node = self.tree.nodes[k].clone();
+            let (r_mat, r) = self.joint(k);
+            let (_, rate, accel) = self.joint_amount(k);
+            let g = &mut self.g;
+            let parent = match node.parent {
+                Some(p) => out[p],
+                None => NodeMotion {
+                    omega: spatial::zero3(g),
+                    alpha: spatial::zero3(g),
+                    acc: spatial::vconst(g, [-gravity[0], -gravity[1], -gravity[2]]),
+                },
+            };
+            let wr = spatial::mtv(g, &r_mat, parent.omega);
+            let ar = spatial::mtv(g, &r_mat, parent.alpha);
+            let ax = spatial::cross(g, parent.alpha, r);
+            let wxr = spatial::cross(g, parent.omega, r);
+            let wwxr = spatial::cross(g, parent.omega, wxr);
+            let at = spatial::vadd(g, parent.acc, ax);
+            let at = spatial::vadd(g, at, wwxr);
+            let mut acc = spatial::mtv(g, &r_mat, at);
+            let u = node.axis;
+            let (omega, alpha) = match node.kind {
+                JointKind::Revolute => {
+                    let ur = spatial::vconst_mul(g, rate, u);
+                    let omega = spatial::vadd(g, wr, ur);
+                    let cor = spatial::cross(g, wr, ur);
+                    let ua = spatial::vconst_mul(g, accel, u);
+                    let alpha = spatial::vadd(g, ar, cor);
+                    (omega, spatial::vadd(g, alpha, ua))
+                }
+                JointKind::Prismatic => {
+                    let ur = spatial::vconst_mul(g, rate, u);
+                    let cor = spatial::cross(g, wr, ur);
+                    let cor = spatial::vscale(g, 2.0, cor);
+                    let ua = spatial::vconst_mul(g, accel, u);
+                    acc = spatial::vadd(g, acc, cor);
+                    acc = spatial::vadd(g, acc, ua);
+                    (wr, ar)
+                }
+            };
+            out.push(NodeMotion { omega, alpha, acc });
+        }
+        out
+    }
+
+    /// The given forces of the model, expressed in the frames of the nodes they act on.
+    pub fn node_loads(&mut self) -> Vec<NodeLoad> {
+        let mut loads = Vec::new();
+        for f in self.model.forces.clone() {
+            let at = self.tree.bodies[f.body];
+            let Some(k) = at.node else { continue };
+            let q = self.q.clone();
+            let comps: Vec<ExprId> = f
+                .force
+                .iter()
+                .chain(f.moment.iter())
+                .map(|e| e.to_graph(&mut self.g, &q, Some(self.t)))
+                .collect();
+            let (fv, mv) = (
+                [comps[0], comps[1], comps[2]],
+                [comps[3], comps[4], comps[5]],
+            );
+            let (force, moment) = match f.frame {
+                ForceFrame::Body => (
+                    spatial::cmv(&mut self.g, &at.offset.r, fv),
+                    spatial::cmv(&mut self.g, &at.offset.r, mv),
+                ),
+                ForceFrame::World => {
+                    let (wr, _, _) = self.world_frame(k);
+                    (
+                        spatial::mtv(&mut self.g, &wr, fv),
+                        spatial::mtv(&mut self.g, &wr, mv),
+                    )
+                }
+            };
+            let point = spatial::vconst(&mut self.g, at.offset.apply(f.at));
+            loads.push(NodeLoad {
+                node: k,
+                point,
+                force,
+                moment,
+            });
+        }
+        loads
+    }
+
+    /// The drive values of the rigid bodies alone (`M(q) q̈ + C(q, q̇) q̇ + g(q)`), without
+    /// any element; one per coordinate.
+    pub fn rigid_body_dynamics(&mut self) -> Vec<ExprId> {
+        self.newton_euler(&[])
+    }
+
+    /// The drive values with every element of the model; one per coordinate, in
+    /// coordinate order.
+    pub fn inverse_dynamics(&mut self) -> Vec<ExprId> {
+        let loads = self.node_loads();
+        let mut tau = self.newton_euler(&loads);
+        for i in 0..tau.len() {
+            let extra = self.element_terms(i);
+            tau[i] = self.g.add(tau[i], extra);
+        }
+        tau
+    }
+
+    fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {
+        let motions = self.node_motions();
+        let n = self.tree.nodes.len();
+        let mut force: Vec<V3> = Vec::with_capacity(n);
+        let mut moment: Vec<V3> = Vec::with_capacity(n);
+        for (k, mo) in motions.iter().enumerate() {
+            let node = &self.tree.nodes[k];
+            let (m, h, inertia) = (node.mass, node.first_moment, node.inertia);
+            let g = &mut self.g;
+            // f = m a + α × h + ω × (ω × h);  n = I α + ω × (I ω) + h × a
+            let ma = spatial::vscale(g, m, mo.acc);
+            let hv = spatial::vconst(g, h);
+            let axh = spatial::cross(g, mo.alpha, hv);
+            let wxh = spatial::cross(g, mo.omega, hv);
+            let wwxh = spatial::cross(g, mo.omega, wxh);
+            let f = spatial::vadd(g, ma, axh);
+            let mut f = spatial::vadd(g, f, wwxh);
+            let ia = spatial::cmv(g, &inertia, mo.alpha);
+            let iw = spatial::cmv(g, &inertia, mo.omega);
+            let gyro = spatial::cross(g, mo.omega, iw);
+            let hxa = spatial::cross(g, hv, mo.acc);
+            let nn = spatial::vadd(g, ia, gyro);
+            let mut nn = spatial::vadd(g, nn, hxa);
+            for l in loads.iter().filter(|l| l.node == k) {
+                f = spatial::vsub(g, f, l.force);
+                let pxf = spatial::cross(g, l.point, l.force);
+                nn = spatial::vsub(g, nn, pxf);
+                nn = spatial::vsub(g, nn, l.moment);
+            }
+            force.push(f);
+            moment.push(nn);
+        }
+        for k in (0..n).rev() {
+            if let Some(p) = self.tree.nodes[k].parent {
+                let (r_mat, r) = self.joint(k);
+                let g = &mut self.g;
+                let rf = spatial::mv(g, &r_mat, force[k]);
+                let rn = spatial::mv(g, &r_mat, moment[k]);
+                let rxf = spatial::cross(g, r, rf);
+                force[p] = spatial::vadd(g, force[p], rf);
+                let s = spatial::vadd(g, moment[p], rn);
+                moment[p] = spatial::vadd(g, s, rxf);
+            }
+        }
+        let mut tau = vec![self.g.zero(); self.model.dof()];
+        for k in 0..n {
+            let node = &self.tree.nodes[k];
+            let along = match node.kind {
+                JointKind::Revolute => moment[k],
+                JointKind::Prismatic => force[k],
+            };
+            let (u, s, c) = (node.axis, node.scale, node.coordinate);
+            let d = spatial::dot_const(&mut self.g, u, along);
+            tau[c] = self.g.scale(s, d);
+        }
+        tau
+    }
+
+    /// Coulomb friction `positive` for a positive rate, `−negative` for a negative one.
+    pub fn coulomb(&mut self, rate: ExprId, positive: f64, negative: f64) -> ExprId {
+        let s = self.g.call(Func::Sign, rate);
+        let odd = self.g.scale(0.5 * (positive + negative), s);
+        if positive == negative {
+            return odd;
+        }
+        let s2 = self.g.mul(s, s);
+        let even = self.g.scale(0.5 * (positive - negative), s2);
+        self.g.add(odd, even)
+    }
+
+    /// What the elements on coordinate `i` add to its drive.
+    fn element_terms(&mut self, i: usize) -> ExprId {
+        let model = self.model;
+        let (q, qd, qdd) = (self.q[i], self.qd[i], self.qdd[i]);
+        let mut terms = Vec::new();
+        for s in model.springs.iter().filter(|s| s.coordinate == i) {
+            let rest = self.g.cst(s.rest);
+            let d = self.g.sub(q, rest);
+            terms.push(self.g.scale(s.stiffness, d));
+        }
+        for d in model.dampers.iter().filter(|d| d.coordinate == i) {
+            terms.push(self.g.scale(d.coefficient, qd));
+        }
+        for f in model.frictions.iter().filter(|f| f.coordinate == i) {
+            terms.push(self.coulomb(qd, f.positive, f.negative));
+        }
+        for r in model.rotors.iter().filter(|r| r.coordinate == i) {
+            let g2 = r.ratio * r.ratio;
+            terms.push(self.g.scale(g2 * r.inertia, qdd));
+            terms.push(self.g.scale(g2 * r.viscous, qd));
+            let ga = r.ratio.abs();
+            terms.push(self.coulomb(qd, ga * r.coulomb_positive, ga * r.coulomb_negative));
+        }
+        self.g.sum(terms)
+    }
+}

@@ -1,0 +1,330 @@
+//! Symbolic 3-vectors, 3×3 matrices and quaternions over the expression graph, and their
+//! constant (`f64`) counterparts.
+//!
+//! Products with constant operands go through [`Graph::scale`], so zeros and ones of
+//! axis-aligned frames fold away and the generated code keeps only what is needed.
+
+use crate::sym::{ExprId, Graph};
+
+/// A symbolic 3-vector.
+pub type V3 = [ExprId; 3];
+/// A symbolic 3×3 matrix (rows).
+pub type M3 = [[ExprId; 3]; 3];
+/// A symbolic quaternion `[w, x, y, z]`.
+pub type Q4 = [ExprId; 4];
+
+/// A constant 3×3 matrix (rows).
+pub type CM3 = [[f64; 3]; 3];
+
+/// The zero vector.
+pub fn zero3(g: &mut Graph) -> V3 {
+    let z = g.zero();
+    [z, z, z]
+}
+
+/// A constant vector as nodes.
+pub fn vconst(g: &mut Graph, v: [f64; 3]) -> V3 {
+    [g.cst(v[0]), g.cst(v[1]), g.cst(v[2])]
+}
+
+/// `a + b`.
+pub fn vadd(g: &mut Graph, a: V3, b: V3) -> V3 {
+    [g.add(a[0], b[0]), g.add(a[1], b[1]), g.add(a[2], b[2])]
+}
+
+/// `a − b`.
+pub fn vsub(g: &mut Graph, a: V3, b: V3) -> V3 {
+    [g.sub(a[0], b[0]), g.sub(a[1], b[1]), g.sub(a[2], b[2])]
+}
+
+/// `c · a` for a constant `c`.
+pub fn vscale(g: &mut Graph, c: f64, a: V3) -> V3 {
+    [g.scale(c, a[0]), g.scale(c, a[1]), g.scale(c, a[2])]
+}
+
+/// `s · a` for a symbolic scalar `s`.
+pub fn vmul(g: &mut Graph, s: ExprId, a: V3) -> V3 {
+    [g.mul(s, a[0]), g.mul(s, a[1]), g.mul(s, a[2])]
+}
+
+/// `s · c` for a symbolic scalar `s` and a constant vector `c`.
+pub fn vconst_mul(g: &mut Graph, s: ExprId, c: [f64; 3]) -> V3 {
+    [g.scale(c[0], s), g.scale(c[1], s), g.scale(c[2], s)]
+}
+
+/// `a · b`.
+pub fn dot(g: &mut Graph, a: V3, b: V3) -> ExprId {
+    let p: Vec<ExprId> = (0..3).map(|i| g.mul(a[i], b[i])).collect();
+    g.sum(p)
+}
+
+/// `c · a` for a constant vector `c`.
+pub fn dot_const(g: &mut Graph, c: [f64; 3], a: V3) -> ExprId {
+    let p: Vec<ExprId> = (0..3).map(|i| g.scale(c[i], a[i])).collect();
+    g.sum(p)
+}
+
+/// `a × b`.
+pub fn cross(g: &mut Graph, a: V3, b: V3) -> V3 {
+    let mut out = [a[0]; 3];
+    for i in 0..3 {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let p = g.mul(a[j], b[k]);
+        let q = g.mul(a[k], b[j]);
+        out[i] = g.sub(p, q);
+    }
+    out
+}
+
+/// `a × c` for a constant vector `c`.
+pub fn cross_const(g: &mut Graph, a: V3, c: [f64; 3]) -> V3 {
+    let mut out = [a[0]; 3];
+    for i in 0..3 {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let p = g.scale(c[k], a[j]);
+        let q = g.scale(c[j], a[k]);
+        out[i] = g.sub(p, q);
+    }
+    out
+}
+
+/// `M a`.
+pub fn mv(g: &mut Graph, m: &M3, a: V3) -> V3 {
+    let mut out = [a[0]; 3];
+    for (i, row) in m.iter().enumerate() {
+        let p: Vec<ExprId> = (0..3).map(|j| g.mul(row[j], a[j])).collect();
+        out[i] = g.sum(p);
+    }
+    out
+}
+
+/// `Mᵀ a`.
+pub fn mtv(g: &mut Graph, m: &M3, a: V3) -> V3 {
+    let mut out = [a[0]; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let p: Vec<ExprId> = (0..3).map(|j| g.mul(m[j][i], a[j])).collect();
+        *o = g.sum(p);
+    }
+    out
+}
+
+/// `C a` for a constant matrix `C`.
+pub fn cmv(g: &mut Graph, c: &CM3, a: V3) -> V3 {
+    let mut out = [a[0]; 3];
+    for (i, row) in c.iter().enumerate() {
+        let p: Vec<ExprId> = (0..3).map(|j| g.scale(row[j], a[j])).collect();
+        out[i] = g.sum(p);
+    }
+    out
+}
+
+/// `A B`.
+pub fn mm(g: &mut Graph, a: &M3, b: &M3) -> M3 {
+    let mut out = *a;
+    for i in 0..3 {
+        for j in 0..3 {
+            let p: Vec<ExprId> = (0..3).map(|k| g.mul(a[i][k], b[k][j])).collect();
+            out[i][j] = g.sum(p);
+        }
+    }
+    out
+}
+
+/// `C B` for a constant matrix `C`.
+pub fn cmm(g: &mut Graph, c: &CM3, b: &M3) -> M3 {
+    let mut out = *b;
+    for i in 0..3 {
+        for j in 0..3 {
+            let p: Vec<ExprId> = (0..3).map(|k| g.scale(c[i][k], b[k][j])).collect();
+            out[i][j] = g.sum(p);
+        }
+    }
+    out
+}
+
+/// A constant matrix as nodes.
+pub fn mconst(g: &mut Graph, c: &CM3) -> M3 {
+    let mut out = [[g.zero(); 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = g.cst(c[i][j]);
+        }
+    }
+    out
+}
+
+/// The rotation by angle `(cos, sin) = (c, s)` about the unit axis `u`. Principal axes give
+/// the sparse matrices directly (so that no `1 − c + c` is left to fold).
+pub fn rotation(g: &mut Graph, u: [f64; 3], c: ExprId, s: ExprId) -> M3 {
+    let one = g.one();
+    let zero = g.zero();
+    let ns = g.neg(s);
+    match u {
+        [1.0, 0.0, 0.0] => [[one, zero, zero], [zero, c, ns], [zero, s, c]],
+        [0.0, 1.0, 0.0] => [[c, zero, s], [zero, one, zero], [ns, zero, c]],
+        [0.0, 0.0, 1.0] => [[c, ns, zero], [s, c, zero], [zero, zero, one]],
+        _ => {
+            // c I + s [u]× + (1 − c) u uᵀ
+            let omc = g.sub(one, c);
+            let mut m = [[zero; 3]; 3];
+            let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+            for i in 0..3 {
+                for j in 0..3 {
+                    let a = if i == j { c } else { zero };
+                    let b = g.scale(skew[i][j], s);
+                    let d = g.scale(u[i] * u[j], omc);
+                    let ab = g.add(a, b);
+                    m[i][j] = g.add(ab, d);
+                }
+            }
+            m
+        }
+    }
+}
+
+/// Quaternion product `a ⊗ b`.
+pub fn qmul(g: &mut Graph, a: Q4, b: Q4) -> Q4 {
+    let [aw, ax, ay, az] = a;
+    let [bw, bx, by, bz] = b;
+    let mut term = |terms: [(f64, ExprId, ExprId); 4]| {
+        let parts: Vec<ExprId> = terms
+            .iter()
+            .map(|&(sgn, x, y)| {
+                let p = g.mul(x, y);
+                g.scale(sgn, p)
+            })
+            .collect();
+        g.sum(parts)
+    };
+    [
+        term([
+            (1.0, aw, bw),
+            (-1.0, ax, bx),
+            (-1.0, ay, by),
+            (-1.0, az, bz),
+        ]),
+        term([(1.0, aw, bx), (1.0, ax, bw), (1.0, ay, bz), (-1.0, az, by)]),
+        term([(1.0, aw, by), (-1.0, ax, bz), (1.0, ay, bw), (1.0, az, bx)]),
+        term([(1.0, aw, bz), (1.0, ax, by), (-1.0, ay, bx), (1.0, az, bw)]),
+    ]
+}
+
+/// A constant quaternion as nodes.
+pub fn qconst(g: &mut Graph, q: [f64; 4]) -> Q4 {
+    [g.cst(q[0]), g.cst(q[1]), g.cst(q[2]), g.cst(q[3])]
+}
+
+// # Constant transforms
+
+/// A constant rigid transform: `x_parent = r x_child + p`, with `q` the quaternion of `r`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iso {
+    /// Rotation (rows).
+    pub r: CM3,
+    /// Translation.
+    pub p: [f64; 3],
+    /// Unit quaternion of `r`, `[w, x, y, z]`.
+    pub q: [f64; 4],
+}
+
+impl Iso {
+    /// The identity.
+    pub const IDENTITY: Iso = Iso {
+        r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        p: [0.0; 3],
+        q: [1.0, 0.0, 0.0, 0.0],
+    };
+
+    /// A shift by `d` along the unit axis `u`.
+    pub fn shift(u: [f64; 3], d: f64) -> Iso {
+        Iso {
+            p: [u[0] * d, u[1] * d, u[2] * d],
+            ..Iso::IDENTITY
+        }
+    }
+
+    /// A rotation by `a` about the unit axis `u` (exact at multiples of π/2).
+    pub fn rotation(u: [f64; 3], a: f64) -> Iso {
+        let (s, c) = crate::sym::build::exact_sin_cos(a);
+        let (sh, ch) = crate::sym::build::exact_sin_cos(a / 2.0);
+        let mut r = [[0.0; 3]; 3];
+        let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+        for i in 0..3 {
+            for j in 0..3 {
+                let id = if i == j { 1.0 } else { 0.0 };
+                r[i][j] = c * id + s * skew[i][j] + (1.0 - c) * u[i] * u[j];
+            }
+        }
+        Iso {
+            r,
+            p: [0.0; 3],
+            q: [ch, sh * u[0], sh * u[1], sh * u[2]],
+        }
+    }
+
+    /// `self ∘ other` (apply `other` first, in `self`'s child frame).
+    pub fn then(&self, other: &Iso) -> Iso {
+        let mut r = [[0.0; 3]; 3];
+        let mut p = self.p;
+        for i in 0..3 {
+            for j in 0..3 {
+                r[i][j] = (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum();
+            }
+            p[i] += (0..3).map(|k| self.r[i][k] * other.p[k]).sum::<f64>();
+        }
+        let [aw, ax, ay, az] = self.q;
+        let [bw, bx, by, bz] = other.q;
+        let q = [
+            aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+        ];
+        Iso { r, p, q }
+    }
+
+    /// `r v + p`.
+    pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        let mut out = self.p;
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += (0..3).map(|k| self.r[i][k] * v[k]).sum::<f64>();
+        }
+        out
+    }
+
+    /// `r v`.
+    pub fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
+        let mut out = [0.0; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = (0..3).map(|k| self.r[i][k] * v[k]).sum();
+        }
+        out
+    }
+
+    /// Whether the rotation is the identity (exactly).
+    pub fn is_pure_shift(&self) -> bool {
+        self.r == Iso::IDENTITY.r
+    }
+}
+
+/// `M C` for a constant matrix `C` on the right.
+pub fn mm_const_right(g: &mut Graph, m: &M3, c: &CM3) -> M3 {
+    let mut out = *m;
+    for i in 0..3 {
+        for j in 0..3 {
+            let p: Vec<ExprId> = (0..3).map(|k| g.scale(c[k][j], m[i][k])).collect();
+            out[i][j] = g.sum(p);
+        }
+    }
+    out
+}
+
+/// `M c` for a constant vector `c`.
+pub fn mv_const(g: &mut Graph, m: &M3, c: [f64; 3]) -> V3 {
+    let mut out = [m[0][0]; 3];
+    for (i, row) in m.iter().enumerate() {
+        let p: Vec<ExprId> = (0..3).map(|j| g.scale(c[j], row[j])).collect();
+        out[i] = g.sum(p);
+    }
+    out
+}

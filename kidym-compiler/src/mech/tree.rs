@@ -1,0 +1,145 @@
+//! The joint tree: the model's bodies regrouped around its joints.
+//!
+//! Each joint (one per coordinate) starts a *node*: the frame right after its elementary
+//! transform. Everything between two joints is constant and folded into one [`Iso`]; every
+//! body is rigidly attached to the last joint above it, and the mass properties of all bodies
+//! attached to one node are combined into one composite at compile time. The recursive
+//! Newton–Euler pass then runs over nodes only — one per degree of freedom — whatever the
+//! number of bodies or elementary transforms in the file.
+
+use super::spatial::{CM3, Iso};
+use crate::model::{JointKind, Model, StepKind};
+
+/// One joint and the composite rigid body that moves with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Node {
+    /// The coordinate of the joint.
+    pub coordinate: usize,
+    /// The parent node (`None`: the absolute frame).
+    pub parent: Option<usize>,
+    /// Constant transform from the parent node's frame to the frame just before the joint
+    /// (including the joint's constant offset).
+    pub before: Iso,
+    /// Unit joint axis, the same in the frames before and after the joint.
+    pub axis: [f64; 3],
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// The joint amount is `scale · q` (after the offset in `before`).
+    pub scale: f64,
+    /// Composite mass, kg.
+    pub mass: f64,
+    /// Composite first moment `m c` in the node frame, kg·m.
+    pub first_moment: [f64; 3],
+    /// Composite inertia about the node origin, node frame, kg·m².
+    pub inertia: CM3,
+    /// Child nodes.
+    pub children: Vec<usize>,
+}
+
+/// Where a body (or anything fixed in it) sits: a node frame and a constant offset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attachment {
+    /// The node the body moves with (`None`: fixed to the absolute frame).
+    pub node: Option<usize>,
+    /// Body frame relative to the node frame.
+    pub offset: Iso,
+}
+
+/// The joint tree of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointTree {
+    /// Nodes, parents before children.
+    pub nodes: Vec<Node>,
+    /// The node of each coordinate.
+    pub node_of: Vec<usize>,
+    /// The attachment of each body.
+    pub bodies: Vec<Attachment>,
+}
+
+impl JointTree {
+    /// Builds the tree of a validated model.
+    pub fn new(model: &Model) -> Self {
+        let mut nodes: Vec<Node> = Vec::new();
+        let mut node_of = vec![usize::MAX; model.dof()];
+        let mut bodies: Vec<Attachment> = Vec::new();
+        for body in &model.bodies {
+            let mut at = match body.parent {
+                Some(p) => bodies[p],
+                None => Attachment {
+                    node: None,
+                    offset: Iso::IDENTITY,
+                },
+            };
+            for step in &body.frame {
+                let constant = |v: f64| match step.motion {
+                    StepKind::Shift => Iso::shift(step.axis, v),
+                    StepKind::Rotate => Iso::rotation(step.axis, v),
+                };
+                at.offset = at.offset.then(&constant(step.value.offset));
+                if let Some(c) = step.value.coordinate {
+                    let k = nodes.len();
+                    nodes.push(Node {
+                        coordinate: c,
+                        parent: at.node,
+                        before: at.offset,
+                        axis: step.axis,
+                        kind: match step.motion {
+                            StepKind::Shift => JointKind::Prismatic,
+                            StepKind::Rotate => JointKind::Revolute,
+                        },
+                        scale: step.value.scale,
+                        mass: 0.0,
+                        first_moment: [0.0; 3],
+                        inertia: [[0.0; 3]; 3],
+                        children: Vec::new(),
+                    });
+                    if let Some(p) = at.node {
+                        nodes[p].children.push(k);
+                    }
+                    node_of[c] = k;
+                    at = Attachment {
+                        node: Some(k),
+                        offset: Iso::IDENTITY,
+                    };
+                }
+            }
+            bodies.push(at);
+            if let Some(k) = at.node {
+                add_mass(
+                    &mut nodes[k],
+                    &at.offset,
+                    body.mass,
+                    body.center,
+                    &body.inertia,
+                );
+            }
+        }
+        JointTree {
+            nodes,
+            node_of,
+            bodies,
+        }
+    }
+}
+
+/// Adds a body's mass properties, given in a frame `offset` from the node, to the node.
+fn add_mass(node: &mut Node, offset: &Iso, m: f64, center: [f64; 3], central: &CM3) {
+    let c = offset.apply(center);
+    let r = &offset.r;
+    // R J Rᵀ, then the parallel-axis term m (|c|² E − c cᵀ).
+    let c2: f64 = c.iter().map(|x| x * x).sum();
+    for i in 0..3 {
+        for j in 0..3 {
+            let mut rot = 0.0;
+            for k in 0..3 {
+                for l in 0..3 {
+                    rot += r[i][k] * central[k][l] * r[j][l];
+                }
+            }
+            let shift = m * (if i == j { c2 } else { 0.0 } - c[i] * c[j]);
+            node.inertia[i][j] += rot + shift;
+        }
+        node.first_moment[i] += m * c[i];
+    }
+    node.mass += m;
+}

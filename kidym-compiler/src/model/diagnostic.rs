@@ -1,0 +1,183 @@
+//! Errors that quote the model file.
+//!
+//! Every problem with a model is a [`Diagnostic`]: a message, the byte span it is about, a
+//! label for the caret line and a hint at what would be right. [`Diagnostics::render`] turns
+//! them into the text that both the CLI and the macro's `compile_error!` show:
+//!
+//! ```text
+//! error: unknown parent `link9`
+//!   --> models/arm.toml:12:10
+//!    |
+//! 12 | parent = "link9"
+//!    |          ^^^^^^^ no body is named `link9`
+//!    |
+//!    = help: the parent is `base` or one of the bodies: link1, link2
+//! ```
+
+use annotate_snippets::{AnnotationKind, Group, Level, Renderer, Snippet};
+use std::fmt;
+use std::ops::Range;
+
+/// One problem in a model file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Diagnostic {
+    /// What is wrong.
+    pub message: String,
+    /// The bytes of the file it is about (`None` if it is about the file as a whole).
+    pub span: Option<Range<usize>>,
+    /// A short note under the caret.
+    pub label: String,
+    /// What would be right.
+    pub help: Option<String>,
+}
+
+impl Diagnostic {
+    /// A diagnostic about `span`.
+    pub fn new(message: impl Into<String>, span: Range<usize>) -> Self {
+        Diagnostic {
+            message: message.into(),
+            span: Some(span),
+            label: String::new(),
+            help: None,
+        }
+    }
+
+    /// A diagnostic about the whole file.
+    pub fn whole_file(message: impl Into<String>) -> Self {
+        Diagnostic {
+            message: message.into(),
+            span: None,
+            label: String::new(),
+            help: None,
+        }
+    }
+
+    /// Sets the label under the caret.
+    pub fn label(mut self, label: impl Into<String>) -> Self {
+        self.label = label.into();
+        self
+    }
+
+    /// Sets the hint at what would be right.
+    pub fn help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+}
+
+/// The problems found in one model file, with the file's name and text to quote from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Diagnostics {
+    /// The file name as the user gave it.
+    pub file: String,
+    /// The file's text.
+    pub source: String,
+    /// The problems, in the order they were found.
+    pub list: Vec<Diagnostic>,
+}
+
+impl Diagnostics {
+    /// Diagnostics for `file` with text `source`.
+    pub fn new(file: &str, source: &str, list: Vec<Diagnostic>) -> Self {
+        Diagnostics {
+            file: file.to_string(),
+            source: source.to_string(),
+            list,
+        }
+    }
+
+    /// Line and column (both from 1, columns in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        line_col(&self.source, offset)
+    }
+
+    /// The rendered text of every diagnostic, rustc style, without colour.
+    pub fn render(&self) -> String {
+        let renderer = Renderer::plain();
+        let mut out = String::new();
+        for d in &self.list {
+            let title = Group::with_title(Level::ERROR.primary_title(d.message.as_str()));
+            let group = match &d.span {
+                Some(span) => {
+                    let span = clamp(span.clone(), &self.source);
+                    let label = (!d.label.is_empty()).then_some(d.label.as_str());
+                    title.element(
+                        Snippet::source(self.source.as_str())
+                            .path(self.file.as_str())
+                            .annotation(AnnotationKind::Primary.span(span).label(label)),
+                    )
+                }
+                None => title.element(Level::NOTE.message(format!("in {}", self.file))),
+            };
+            let group = match &d.help {
+                Some(h) => group.element(Level::HELP.message(h.as_str())),
+                None => group,
+            };
+            out.push_str(&renderer.render(&[group]));
+            out.push_str("\n\n");
+        }
+        if self.list.len() > 1 {
+            out.push_str(&format!(
+                "error: {} problems in {}\n",
+                self.list.len(),
+                self.file
+            ));
+        }
+        out.trim_end().to_string() + "\n"
+    }
+}
+
+impl fmt::Display for Diagnostics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.render())
+    }
+}
+
+impl std::error::Error for Diagnostics {}
+
+/// Line and column (both from 1; the column counts characters) of byte `offset` in `text`.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = &text[..floor_char(text, offset)];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+fn floor_char(text: &str, mut i: usize) -> usize {
+    while i > 0 && !text.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+/// Keeps a span inside the text and on character boundaries.
+fn clamp(span: Range<usize>, text: &str) -> Range<usize> {
+    let start = floor_char(text, span.start.min(text.len()));
+    let end = floor_char(text, span.end.min(text.len())).max(start);
+    start..end
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_file_line_column_and_caret() {
+        let src = "[model]\nname = \"x\"\nparent = \"link9\"\n";
+        let start = src.find("\"link9\"").unwrap();
+        let d = Diagnostic::new("unknown parent `link9`", start..start + 7)
+            .label("no body is named `link9`")
+            .help("the parent is `base` or one of the bodies");
+        let text = Diagnostics::new("models/arm.toml", src, vec![d]).render();
+        assert!(text.contains("models/arm.toml:3:10"), "{text}");
+        assert!(text.contains("^^^^^^^"), "{text}");
+        assert!(text.contains("help: the parent is"), "{text}");
+    }
+
+    #[test]
+    fn line_col_counts_characters() {
+        assert_eq!(line_col("ab\ncé d", 7), (2, 4));
+        assert_eq!(line_col("x", 0), (1, 1));
+    }
+}

@@ -1,0 +1,509 @@
+//! The expression language inside model strings: `"a2 * cos(q2 - pi/2) + deg(15)"`.
+//!
+//! Grammar (usual precedence, `^` binds tighter than unary minus and associates right):
+//! ```text
+//! expr    := term (('+' | '-') term)*
+//! term    := unary (('*' | '/') unary)*
+//! unary   := '-' unary | '+' unary | power
+//! power   := atom ('^' unary)?
+//! atom    := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
+//! ```
+//! Names are resolved later ([`Expr::resolve`]) against parameters, coordinates, `t` and
+//! `pi`; parsing only builds the tree, with byte spans relative to the string.
+
+use std::ops::Range;
+
+/// A byte range inside the expression's text.
+pub type Span = Range<usize>;
+
+/// Binary operators.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
+    /// `^`
+    Pow,
+}
+
+/// The functions of the expression language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Function {
+    /// `sin(x)`
+    Sin,
+    /// `cos(x)`
+    Cos,
+    /// `tan(x)`
+    Tan,
+    /// `asin(x)`
+    Asin,
+    /// `acos(x)`
+    Acos,
+    /// `atan(x)`
+    Atan,
+    /// `atan2(y, x)`
+    Atan2,
+    /// `sqrt(x)`
+    Sqrt,
+    /// `exp(x)`
+    Exp,
+    /// `ln(x)`
+    Ln,
+    /// `abs(x)`
+    Abs,
+    /// `deg(x)`: x degrees in radians.
+    Deg,
+}
+
+impl Function {
+    /// Every function with its name, for lookups and for "did you mean" lists.
+    pub const ALL: [(&'static str, Function); 12] = [
+        ("sin", Function::Sin),
+        ("cos", Function::Cos),
+        ("tan", Function::Tan),
+        ("asin", Function::Asin),
+        ("acos", Function::Acos),
+        ("atan", Function::Atan),
+        ("atan2", Function::Atan2),
+        ("sqrt", Function::Sqrt),
+        ("exp", Function::Exp),
+        ("ln", Function::Ln),
+        ("abs", Function::Abs),
+        ("deg", Function::Deg),
+    ];
+
+    /// Looks a function up by name.
+    pub fn by_name(name: &str) -> Option<Function> {
+        Self::ALL.iter().find(|(n, _)| *n == name).map(|&(_, f)| f)
+    }
+
+    /// How many arguments the function takes.
+    pub fn arity(self) -> usize {
+        if self == Function::Atan2 { 2 } else { 1 }
+    }
+}
+
+/// What a name in an expression stands for, once resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Symbol {
+    /// Not resolved yet (as parsed).
+    Unresolved(String),
+    /// A constant (a parameter's value or `pi`).
+    Const(f64),
+    /// Coordinate number `i` of the model.
+    Coordinate(usize),
+    /// Time `t`.
+    Time,
+}
+
+/// An expression tree node with its span.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    /// What the node is.
+    pub kind: ExprKind,
+    /// Where it is, in bytes of the expression text (or of the file, once shifted).
+    pub span: Span,
+}
+
+/// The kinds of expression nodes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    /// A number literal.
+    Num(f64),
+    /// A name.
+    Name(Symbol),
+    /// `-x`.
+    Neg(Box<Expr>),
+    /// `a op b`.
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `f(args)`.
+    Call(Function, Vec<Expr>),
+}
+
+/// A syntax error: what was expected, where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SyntaxError {
+    /// What is wrong, e.g. "expected `)`".
+    pub message: String,
+    /// Where.
+    pub span: Span,
+    /// What would be right.
+    pub help: Option<String>,
+}
+
+/// Parses a whole string as one expression.
+///
+/// ```
+/// use kidym_compiler::model::expr::{parse, ExprKind, BinOp};
+/// let e = parse("1 + 2 * x").unwrap();
+/// assert!(matches!(e.kind, ExprKind::Binary(BinOp::Add, _, _)));
+/// assert!(parse("1 +").is_err());
+/// ```
+pub fn parse(text: &str) -> Result<Expr, SyntaxError> {
+    let mut p = Parser::new(text);
+    let e = p.expr()?;
+    p.skip_ws();
+    if p.pos < text.len() {
+        return Err(p.error_here("expected an operator or the end of the expression"));
+    }
+    Ok(e)
+}
+
+/// A recursive-descent parser over the bytes of one string.
+pub(crate) struct Parser<'a> {
+    pub(crate) text: &'a str,
+    pub(crate) pos: usize,
+}
+
+impl<'a> Parser<'a> {
+    pub(crate) fn new(text: &'a str) -> Self {
+        Parser { text, pos: 0 }
+    }
+
+    pub(crate) fn skip_ws(&mut self) {
+        while let Some(c) = self.peek() {
+            if c.is_whitespace() {
+                self.pos += c.len_utf8();
+            } else {
+                break;
+            }
+        }
+    }
+
+    pub(crate) fn peek(&self) -> Option<char> {
+        self.text[self.pos..].chars().next()
+    }
+
+    fn eat(&mut self, c: char) -> bool {
+        self.skip_ws();
+        if self.peek() == Some(c) {
+            self.pos += c.len_utf8();
+            true
+        } else {
+            false
+        }
+    }
+
+    pub(crate) fn error_here(&self, message: &str) -> SyntaxError {
+        let end = self.peek().map_or(self.pos, |c| self.pos + c.len_utf8());
+        SyntaxError {
+            message: message.to_string(),
+            span: self.pos..end,
+            help: None,
+        }
+    }
+
+    pub(crate) fn expect(&mut self, c: char, what: &str) -> Result<(), SyntaxError> {
+        if self.eat(c) {
+            Ok(())
+        } else {
+            Err(self.error_here(&format!("expected {what}")))
+        }
+    }
+
+    pub(crate) fn expr(&mut self) -> Result<Expr, SyntaxError> {
+        let mut lhs = self.term()?;
+        loop {
+            let op = if self.eat('+') {
+                BinOp::Add
+            } else if self.eat('-') {
+                BinOp::Sub
+            } else {
+                return Ok(lhs);
+            };
+            let rhs = self.term()?;
+            lhs = binary(op, lhs, rhs);
+        }
+    }
+
+    fn term(&mut self) -> Result<Expr, SyntaxError> {
+        let mut lhs = self.unary()?;
+        loop {
+            let op = if self.eat('*') {
+                BinOp::Mul
+            } else if self.eat('/') {
+                BinOp::Div
+            } else {
+                return Ok(lhs);
+            };
+            let rhs = self.unary()?;
+            lhs = binary(op, lhs, rhs);
+        }
+    }
+
+    fn unary(&mut self) -> Result<Expr, SyntaxError> {
+        self.skip_ws();
+        let start = self.pos;
+        if self.eat('-') {
+            let e = self.unary()?;
+            let span = start..e.span.end;
+            return Ok(Expr {
+                kind: ExprKind::Neg(Box::new(e)),
+                span,
+            });
+        }
+        if self.eat('+') {
+            return self.unary();
+        }
+        let base = self.atom()?;
+        if self.eat('^') {
+            let exp = self.unary()?;
+            return Ok(binary(BinOp::Pow, base, exp));
+        }
+        Ok(base)
+    }
+
+    fn atom(&mut self) -> Result<Expr, SyntaxError> {
+        self.skip_ws();
+        let start = self.pos;
+        match self.peek() {
+            Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
+            Some(c) if c.is_alphabetic() || c == '_' => {
+                let name = self.ident();
+                let name_span = start..self.pos;
+                self.skip_ws();
+                if self.peek() == Some('(') {
+                    self.call(name, name_span)
+                } else {
+                    Ok(Expr {
+                        kind: ExprKind::Name(Symbol::Unresolved(name)),
+                        span: name_span,
+                    })
+                }
+            }
+            Some('(') => {
+                self.pos += 1;
+                let mut e = self.expr()?;
+                self.expect(')', "`)` to close the parenthesis")?;
+                e.span = start..self.pos;
+                Ok(e)
+            }
+            Some(_) => Err(self.error_here("expected a number, a name or `(`")),
+            None => Err(self.error_here("expected a number, a name or `(`, found the end")),
+        }
+    }
+
+    pub(crate) fn ident(&mut self) -> String {
+        let start = self.pos;
+        while let Some(c) = self.peek() {
+            if c.is_alphanumeric() || c == '_' {
+                self.pos += c.len_utf8();
+            } else {
+                break;
+            }
+        }
+        self.text[start..self.pos].to_string()
+    }
+
+    fn number(&mut self) -> Result<Expr, SyntaxError> {
+        let start = self.pos;
+        let bytes = self.text.as_bytes();
+        let mut end = start;
+        while end < bytes.len() && (bytes[end].is_ascii_digit() || bytes[end] == b'.') {
+            end += 1;
+        }
+        if end < bytes.len() && (bytes[end] == b'e' || bytes[end] == b'E') {
+            let mut k = end + 1;
+            if k < bytes.len() && (bytes[k] == b'+' || bytes[k] == b'-') {
+                k += 1;
+            }
+            if k < bytes.len() && bytes[k].is_ascii_digit() {
+                while k < bytes.len() && bytes[k].is_ascii_digit() {
+                    k += 1;
+                }
+                end = k;
+            }
+        }
+        self.pos = end;
+        let text = &self.text[start..end];
+        match text.parse::<f64>() {
+            Ok(v) => Ok(Expr {
+                kind: ExprKind::Num(v),
+                span: start..end,
+            }),
+            Err(_) => Err(SyntaxError {
+                message: format!("`{text}` is not a number"),
+                span: start..end,
+                help: Some("write numbers as 12, 0.5, 1.5e-3".into()),
+            }),
+        }
+    }
+
+    fn call(&mut self, name: String, name_span: Span) -> Result<Expr, SyntaxError> {
+        let Some(f) = Function::by_name(&name) else {
+            let known: Vec<&str> = Function::ALL.iter().map(|(n, _)| *n).collect();
+            return Err(SyntaxError {
+                message: format!("unknown function `{name}`"),
+                span: name_span,
+                help: Some(format!("the functions are: {}", known.join(", "))),
+            });
+        };
+        self.expect('(', "`(`")?;
+        let mut args = vec![self.expr()?];
+        while self.eat(',') {
+            args.push(self.expr()?);
+        }
+        self.expect(')', "`,` or `)` in the argument list")?;
+        let span = name_span.start..self.pos;
+        if args.len() != f.arity() {
+            let s = if f.arity() == 1 { "" } else { "s" };
+            return Err(SyntaxError {
+                message: format!(
+                    "`{name}` takes {} argument{s}, found {}",
+                    f.arity(),
+                    args.len()
+                ),
+                span,
+                help: None,
+            });
+        }
+        Ok(Expr {
+            kind: ExprKind::Call(f, args),
+            span,
+        })
+    }
+}
+
+fn binary(op: BinOp, lhs: Expr, rhs: Expr) -> Expr {
+    let span = lhs.span.start..rhs.span.end;
+    Expr {
+        kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+        span,
+    }
+}
+
+// # Walking resolved trees
+impl Expr {
+    /// Moves every span by `offset` bytes (from the string into the file).
+    pub fn shift(&mut self, offset: usize) {
+        self.span = self.span.start + offset..self.span.end + offset;
+        match &mut self.kind {
+            ExprKind::Num(_) | ExprKind::Name(_) => {}
+            ExprKind::Neg(e) => e.shift(offset),
+            ExprKind::Binary(_, a, b) => {
+                a.shift(offset);
+                b.shift(offset);
+            }
+            ExprKind::Call(_, args) => args.iter_mut().for_each(|a| a.shift(offset)),
+        }
+    }
+
+    /// Resolves every name with `lookup`; the first name it rejects is returned as an error
+    /// together with its span.
+    pub fn resolve<E>(
+        &mut self,
+        lookup: &mut impl FnMut(&str, &Span) -> Result<Symbol, E>,
+    ) -> Result<(), E> {
+        match &mut self.kind {
+            ExprKind::Num(_) => Ok(()),
+            ExprKind::Name(sym) => {
+                if let Symbol::Unresolved(name) = sym {
+                    *sym = lookup(name, &self.span)?;
+                }
+                Ok(())
+            }
+            ExprKind::Neg(e) => e.resolve(lookup),
+            ExprKind::Binary(_, a, b) => {
+                a.resolve(lookup)?;
+                b.resolve(lookup)
+            }
+            ExprKind::Call(_, args) => args.iter_mut().try_for_each(|a| a.resolve(lookup)),
+        }
+    }
+
+    /// Whether any name in the tree is a coordinate or time.
+    pub fn is_constant(&self) -> bool {
+        match &self.kind {
+            ExprKind::Num(_) => true,
+            ExprKind::Name(s) => matches!(s, Symbol::Const(_)),
+            ExprKind::Neg(e) => e.is_constant(),
+            ExprKind::Binary(_, a, b) => a.is_constant() && b.is_constant(),
+            ExprKind::Call(_, args) => args.iter().all(Expr::is_constant),
+        }
+    }
+
+    /// Evaluates a resolved tree on numbers (or jets): coordinates from `q`, time `t`.
+    pub fn eval<S: kidym_runtime::Scalar>(&self, q: &[S], t: S) -> S {
+        match &self.kind {
+            ExprKind::Num(v) => S::cst(*v),
+            ExprKind::Name(Symbol::Const(v)) => S::cst(*v),
+            ExprKind::Name(Symbol::Coordinate(i)) => q[*i],
+            ExprKind::Name(Symbol::Time) => t,
+            ExprKind::Name(Symbol::Unresolved(_)) => S::cst(f64::NAN),
+            ExprKind::Neg(e) => -e.eval(q, t),
+            ExprKind::Binary(op, a, b) => {
+                let (a, b) = (a.eval(q, t), b.eval(q, t));
+                match op {
+                    BinOp::Add => a + b,
+                    BinOp::Sub => a - b,
+                    BinOp::Mul => a * b,
+                    BinOp::Div => a / b,
+                    BinOp::Pow => a.powf(b),
+                }
+            }
+            ExprKind::Call(f, args) => {
+                let x = args[0].eval(q, t);
+                match f {
+                    Function::Sin => x.sin(),
+                    Function::Cos => x.cos(),
+                    Function::Tan => x.tan(),
+                    Function::Asin => x.asin(),
+                    Function::Acos => x.acos(),
+                    Function::Atan => x.atan(),
+                    Function::Atan2 => x.atan2(args[1].eval(q, t)),
+                    Function::Sqrt => x.sqrt(),
+                    Function::Exp => x.exp(),
+                    Function::Ln => x.ln(),
+                    Function::Abs => x.abs(),
+                    Function::Deg => x * (std::f64::consts::PI / 180.0),
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(text: &str) -> f64 {
+        let mut e = parse(text).unwrap();
+        e.resolve(&mut |n: &str, _: &Span| match n {
+            "pi" => Ok::<_, ()>(Symbol::Const(std::f64::consts::PI)),
+            "x" => Ok(Symbol::Const(2.0)),
+            _ => Err(()),
+        })
+        .unwrap();
+        e.eval::<f64>(&[], 0.0)
+    }
+
+    #[test]
+    fn precedence_and_associativity() {
+        assert_eq!(value("1 + 2 * 3"), 7.0);
+        assert_eq!(value("2 ^ 3 ^ 2"), 512.0);
+        assert_eq!(value("-x ^ 2"), -4.0);
+        assert_eq!(value("(1 + 2) * 3"), 9.0);
+        assert_eq!(value("8 / 2 / 2"), 2.0);
+        assert_eq!(value("1.5e-3 * 1000"), 1.5);
+        assert!((value("deg(180)") - std::f64::consts::PI).abs() < 1e-15);
+        assert!((value("atan2(1, 1) * 4") - std::f64::consts::PI).abs() < 1e-15);
+    }
+
+    #[test]
+    fn syntax_errors_point_at_the_place() {
+        let e = parse("sin(x").unwrap_err();
+        assert_eq!(e.span, 5..5);
+        let e = parse("foo(1)").unwrap_err();
+        assert_eq!(e.span, 0..3);
+        assert!(e.message.contains("unknown function"));
+        let e = parse("atan2(1)").unwrap_err();
+        assert!(e.message.contains("takes 2 arguments"));
+        let e = parse("1 2").unwrap_err();
+        assert_eq!(e.span, 2..3);
+    }
+}

@@ -1,0 +1,259 @@
+//! Model files: the TOML schema, the expression language, validation, diagnostics.
+//!
+//! [`parse_model`] reads a model text into a [`Model`] — every name resolved, every
+//! parameter folded to a number, every joint found — or returns [`Diagnostics`] that quote
+//! the file. The typed model is plain data: the mechanics ([`crate::mech`]) derive symbolic
+//! expressions from it, the reference implementation ([`crate::reference`]) computes on it
+//! numerically.
+//!
+//! The format is documented key by key in `docs/model-format.md`.
+
+pub mod diagnostic;
+pub mod expr;
+pub mod schema;
+mod source;
+mod validate;
+mod validate_elements;
+
+pub use diagnostic::{Diagnostic, Diagnostics};
+pub use expr::{Expr, ExprKind, Symbol};
+pub use validate::parse_model;
+
+/// A validated model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// `[model] name`; a Rust identifier (the generated module's name).
+    pub name: String,
+    /// The coordinates, in the order of `[model] coordinates`.
+    pub coordinates: Vec<Coordinate>,
+    /// Gravitational acceleration in the absolute frame, m/s².
+    pub gravity: [f64; 3],
+    /// The parameters with their values, in file order.
+    pub parameters: Vec<(String, f64)>,
+    /// The bodies, parents before children (file order where the tree allows).
+    pub bodies: Vec<Body>,
+    /// The named points.
+    pub points: Vec<Point>,
+    /// One drive per coordinate, in coordinate order.
+    pub drives: Vec<Drive>,
+    /// Springs.
+    pub springs: Vec<Spring>,
+    /// Dampers.
+    pub dampers: Vec<Damper>,
+    /// Coulomb friction elements.
+    pub frictions: Vec<Friction>,
+    /// Drive motors (rotor inertia, gear ratio, motor-side friction).
+    pub rotors: Vec<Rotor>,
+    /// Given forces and moments on bodies.
+    pub forces: Vec<Force>,
+}
+
+/// A coordinate and the joint it drives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coordinate {
+    /// Its name.
+    pub name: String,
+    /// The body whose frame contains the coordinate's elementary transform.
+    pub body: usize,
+    /// The index of that transform in the body's frame.
+    pub step: usize,
+    /// Revolute (a rotation) or prismatic (a shift).
+    pub kind: JointKind,
+    /// Range of the coordinate (`[limits]`), if given.
+    pub range: Option<(f64, f64)>,
+    /// Largest |rate| (`[limits]`), if given.
+    pub max_rate: Option<f64>,
+}
+
+/// Joint types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// The coordinate is an angle of rotation, rad.
+    Revolute,
+    /// The coordinate is a shift, m.
+    Prismatic,
+}
+
+/// A rigid body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// Its name.
+    pub name: String,
+    /// The parent body, or `None` for the absolute frame (`base`).
+    pub parent: Option<usize>,
+    /// The frame relative to the parent's, as elementary transforms applied left to right.
+    pub frame: Vec<Step>,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Centre of mass in the body frame, m.
+    pub center: [f64; 3],
+    /// Central inertia tensor in the body frame, kg·m² (rows).
+    pub inertia: [[f64; 3]; 3],
+}
+
+/// One elementary transform: a shift along, or a rotation about, a unit axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// Shift or rotation.
+    pub motion: StepKind,
+    /// The unit axis, in the frame before the step.
+    pub axis: [f64; 3],
+    /// The amount (m or rad).
+    pub value: Affine,
+}
+
+/// Shift or rotation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepKind {
+    /// Translation along the axis.
+    Shift,
+    /// Rotation about the axis (right hand).
+    Rotate,
+}
+
+/// `scale · q + offset` for a coordinate `q`, or just `offset`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Affine {
+    /// The coordinate, if the step is a joint.
+    pub coordinate: Option<usize>,
+    /// d(value)/dq (1 for `rz(q1)`, −1 for `rz(-q1)`).
+    pub scale: f64,
+    /// The value at q = 0.
+    pub offset: f64,
+}
+
+impl Affine {
+    /// A constant.
+    pub fn constant(v: f64) -> Self {
+        Affine {
+            coordinate: None,
+            scale: 0.0,
+            offset: v,
+        }
+    }
+
+    /// The value for the coordinates `q`.
+    pub fn at(&self, q: &[f64]) -> f64 {
+        match self.coordinate {
+            Some(i) => self.scale * q[i] + self.offset,
+            None => self.offset,
+        }
+    }
+}
+
+/// A named point fixed in a body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// Its name.
+    pub name: String,
+    /// The body.
+    pub body: usize,
+    /// Position in the body frame, m.
+    pub at: [f64; 3],
+}
+
+/// A drive: the unknown moment (revolute) or force (prismatic) of one coordinate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drive {
+    /// Its name.
+    pub name: String,
+    /// The coordinate it acts on.
+    pub coordinate: usize,
+    /// Largest |value| (`[limits]`), if given.
+    pub bound: Option<f64>,
+}
+
+/// A linear spring on a coordinate: moment `stiffness · (q − rest)` against the motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spring {
+    /// The coordinate.
+    pub coordinate: usize,
+    /// Stiffness, N·m/rad or N/m.
+    pub stiffness: f64,
+    /// Rest value of the coordinate.
+    pub rest: f64,
+}
+
+/// A viscous damper on a coordinate: moment `coefficient · q̇` against the motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Damper {
+    /// The coordinate.
+    pub coordinate: usize,
+    /// Coefficient, N·m·s/rad or N·s/m.
+    pub coefficient: f64,
+}
+
+/// Coulomb friction on a coordinate: `positive` against positive rates, `negative` against
+/// negative rates (both magnitudes), none at rest.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Friction {
+    /// The coordinate.
+    pub coordinate: usize,
+    /// Magnitude for q̇ > 0.
+    pub positive: f64,
+    /// Magnitude for q̇ < 0.
+    pub negative: f64,
+}
+
+/// A drive's motor: rotor inertia through a gear, with motor-side friction.
+///
+/// Reflected to the joint: inertia `G² Jm`, viscous `G² B`, Coulomb `|G| Tc`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rotor {
+    /// The coordinate (of the drive the rotor belongs to).
+    pub coordinate: usize,
+    /// Rotor inertia Jm, kg·m².
+    pub inertia: f64,
+    /// Gear ratio G (motor angle per joint angle; its sign does not matter here).
+    pub ratio: f64,
+    /// Motor-side viscous friction B, N·m·s/rad.
+    pub viscous: f64,
+    /// Motor-side Coulomb friction for positive joint rates (magnitude), N·m.
+    pub coulomb_positive: f64,
+    /// Motor-side Coulomb friction for negative joint rates (magnitude), N·m.
+    pub coulomb_negative: f64,
+}
+
+/// Components of a given force in the absolute frame or in the body frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceFrame {
+    /// Components along the absolute axes.
+    World,
+    /// Components along the body's axes.
+    Body,
+}
+
+/// A given force and moment acting on a body at a point; components are expressions of
+/// `t` and the coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Force {
+    /// The element's name, if any.
+    pub name: Option<String>,
+    /// The body.
+    pub body: usize,
+    /// Point of application in the body frame, m.
+    pub at: [f64; 3],
+    /// Force components, N.
+    pub force: [Expr; 3],
+    /// Moment components, N·m.
+    pub moment: [Expr; 3],
+    /// Frame of the components.
+    pub frame: ForceFrame,
+}
+
+impl Model {
+    /// The index of the body named `name`.
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// The index of the coordinate named `name`.
+    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
+        self.coordinates.iter().position(|c| c.name == name)
+    }
+
+    /// Degrees of freedom.
+    pub fn dof(&self) -> usize {
+        self.coordinates.len()
+    }
+}

@@ -1,0 +1,216 @@
+//! The model file as TOML sees it: serde structures with spans, before validation.
+//!
+//! Unknown keys are errors (`deny_unknown_fields`); every value keeps its byte span so that
+//! validation can point at it. Numbers may be written as TOML numbers or as expression
+//! strings (`"a2/2"`, `"deg(30)"`).
+
+use indexmap::IndexMap;
+use serde::Deserialize;
+use serde::de::{self, Deserializer, Visitor};
+use std::fmt;
+use toml::Spanned;
+
+/// A number: a TOML number, or an expression string to be evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawNum {
+    /// A TOML integer or float.
+    Number(f64),
+    /// An expression string.
+    Expr(String),
+}
+
+impl<'de> Deserialize<'de> for RawNum {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = RawNum;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number or an expression string such as \"a2/2\"")
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawNum, E> {
+                Ok(RawNum::Number(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawNum, E> {
+                Ok(RawNum::Number(v as f64))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawNum, E> {
+                Ok(RawNum::Number(v))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawNum, E> {
+                Ok(RawNum::Expr(v.to_string()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A spanned number.
+pub type Num = Spanned<RawNum>;
+/// A spanned list of numbers (a vector; its length is checked in validation).
+pub type NumList = Spanned<Vec<Num>>;
+/// A spanned string.
+pub type Str = Spanned<String>;
+
+/// The whole file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFile {
+    /// `[model]`
+    pub model: Spanned<RawModel>,
+    /// `[parameters]`, in file order.
+    #[serde(default)]
+    pub parameters: IndexMap<Str, Num>,
+    /// `[[body]]`
+    #[serde(default, rename = "body")]
+    pub bodies: Vec<Spanned<RawBody>>,
+    /// `[points]`
+    #[serde(default)]
+    pub points: IndexMap<Str, Spanned<RawPoint>>,
+    /// `[limits]`
+    #[serde(default)]
+    pub limits: IndexMap<Str, Spanned<RawLimit>>,
+    /// `[[element]]`
+    #[serde(default, rename = "element")]
+    pub elements: Vec<Spanned<RawElement>>,
+}
+
+/// `[model]`
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawModel {
+    /// The model's name; also the name of the generated module.
+    pub name: Str,
+    /// The coordinates, in order.
+    pub coordinates: Spanned<Vec<Str>>,
+    /// Gravitational acceleration in the absolute frame, m/s² (default 0 0 −9.81).
+    pub gravity: Option<NumList>,
+}
+
+/// `[[body]]`
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBody {
+    /// The body's name.
+    pub name: Str,
+    /// The parent body (`base` — the absolute frame — by default).
+    pub parent: Option<Str>,
+    /// The frame, relative to the parent's: elementary shifts and rotations.
+    pub frame: Str,
+    /// Mass, kg.
+    pub mass: Option<Num>,
+    /// Centre of mass in the body frame, m.
+    pub center: Option<NumList>,
+    /// Central inertia in the body frame, kg·m²: `[Jx, Jy, Jz]` or
+    /// `[Jxx, Jyy, Jzz, Jxy, Jyz, Jxz]`.
+    pub inertia: Option<NumList>,
+    /// The inertia is an effective (lumped or identified) value: skip the triangle
+    /// inequality check (positive semi-definiteness is still required).
+    pub effective_inertia: Option<Spanned<bool>>,
+}
+
+/// A point of `[points]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPoint {
+    /// The body the point is fixed in.
+    pub body: Str,
+    /// Its position in the body frame, m.
+    pub at: NumList,
+}
+
+/// An entry of `[limits]`, keyed by a coordinate or a drive.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLimit {
+    /// `[min, max]` of a coordinate.
+    pub range: Option<NumList>,
+    /// Largest |rate| of a coordinate.
+    pub rate: Option<Num>,
+    /// Largest |value| of a drive.
+    pub bound: Option<Num>,
+}
+
+/// `[[element]]`: one flat record; which keys a kind takes is checked in validation.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawElement {
+    /// `drive`, `spring`, `damper`, `friction`, `rotor` or `force`.
+    pub kind: Str,
+    /// The element's name (required for drives).
+    pub name: Option<Str>,
+    /// The coordinate the element acts on.
+    pub coordinate: Option<Str>,
+    /// The drive a rotor belongs to.
+    pub drive: Option<Str>,
+    /// The body a force acts on.
+    pub body: Option<Str>,
+    /// Spring stiffness.
+    pub stiffness: Option<Num>,
+    /// Spring rest value of the coordinate.
+    pub rest: Option<Num>,
+    /// Damper coefficient.
+    pub coefficient: Option<Num>,
+    /// Coulomb friction, both directions.
+    pub value: Option<Num>,
+    /// Coulomb friction for positive rates.
+    pub positive: Option<Num>,
+    /// Coulomb friction for negative rates (a magnitude).
+    pub negative: Option<Num>,
+    /// Rotor inertia about its axis, kg·m².
+    pub inertia: Option<Num>,
+    /// Gear ratio: motor angle per joint angle.
+    pub ratio: Option<Num>,
+    /// Motor-side viscous friction, N·m·s/rad.
+    pub viscous: Option<Num>,
+    /// Motor-side Coulomb friction: one magnitude, or `[positive, negative]`.
+    pub coulomb: Option<Spanned<RawCoulomb>>,
+    /// Point of application in the body frame, m.
+    pub at: Option<NumList>,
+    /// Force components (expressions of `t` and the coordinates), N.
+    pub force: Option<NumList>,
+    /// Moment components, N·m.
+    pub moment: Option<NumList>,
+    /// Frame of the force and moment components: `world` (default) or `body`.
+    pub frame: Option<Str>,
+}
+
+/// A Coulomb friction value: one magnitude or a `[positive, negative]` pair.
+#[derive(Debug)]
+pub enum RawCoulomb {
+    /// Both directions alike.
+    One(RawNum),
+    /// `[positive rate, negative rate]` (a list; its length is checked in validation).
+    Pair(Vec<RawNum>),
+}
+
+impl<'de> Deserialize<'de> for RawCoulomb {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawCoulomb;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a friction magnitude or a list [positive, negative]")
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawCoulomb, E> {
+                Ok(RawCoulomb::One(RawNum::Number(v as f64)))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawCoulomb, E> {
+                Ok(RawCoulomb::One(RawNum::Number(v as f64)))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawCoulomb, E> {
+                Ok(RawCoulomb::One(RawNum::Number(v)))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawCoulomb, E> {
+                Ok(RawCoulomb::One(RawNum::Expr(v.to_string())))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<RawCoulomb, A::Error> {
+                let mut out = Vec::new();
+                while let Some(x) = seq.next_element::<RawNum>()? {
+                    out.push(x);
+                }
+                Ok(RawCoulomb::Pair(out))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}

@@ -1,0 +1,205 @@
+//! From spanned TOML strings to spanned expressions, and helpers for names.
+
+use super::diagnostic::Diagnostic;
+use super::expr::{self, Expr, Parser, Span, SyntaxError};
+use toml::Spanned;
+
+/// Where the text of a TOML string value starts in the file, if the value can be quoted
+/// byte for byte (no escapes); otherwise `None` and errors point at the whole value.
+pub fn content_offset(source: &str, s: &Spanned<String>) -> Option<usize> {
+    let span = s.span();
+    let raw = source.get(span.clone())?;
+    for quote in ["\"\"\"", "'''", "\"", "'"] {
+        if raw.starts_with(quote) && raw.ends_with(quote) && raw.len() >= 2 * quote.len() {
+            let inner = &raw[quote.len()..raw.len() - quote.len()];
+            if inner == s.get_ref() {
+                return Some(span.start + quote.len());
+            }
+            // A multi-line string drops one newline right after the opening quotes.
+            if quote.len() == 3 {
+                if let Some(rest) = inner.strip_prefix('\n') {
+                    if rest == s.get_ref() {
+                        return Some(span.start + 4);
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Moves a span inside the string to the file, or falls back to the whole value.
+pub fn file_span(offset: Option<usize>, whole: &Span, inner: &Span) -> Span {
+    match offset {
+        Some(o) => o + inner.start..o + inner.end,
+        None => whole.clone(),
+    }
+}
+
+/// Turns a syntax error inside a string into a diagnostic about the file.
+pub fn syntax_diagnostic(e: SyntaxError, offset: Option<usize>, whole: &Span) -> Diagnostic {
+    let d = Diagnostic::new(
+        format!("syntax error in expression: {}", e.message),
+        file_span(offset, whole, &e.span),
+    )
+    .label(e.message.clone());
+    match e.help {
+        Some(h) => d.help(h),
+        None => d.help("expressions use numbers, names, + - * / ^, parentheses and functions such as sin(x), atan2(y, x), deg(x)"),
+    }
+}
+
+/// Parses a string value as an expression with spans in file bytes.
+pub fn parse_expr(source: &str, s: &Spanned<String>) -> Result<Expr, Diagnostic> {
+    let offset = content_offset(source, s);
+    let whole = s.span();
+    match expr::parse(s.get_ref()) {
+        Ok(mut e) => {
+            match offset {
+                Some(o) => e.shift(o),
+                None => set_span(&mut e, &whole),
+            }
+            Ok(e)
+        }
+        Err(err) => Err(syntax_diagnostic(err, offset, &whole)),
+    }
+}
+
+fn set_span(e: &mut Expr, span: &Span) {
+    e.span = span.clone();
+    match &mut e.kind {
+        expr::ExprKind::Num(_) | expr::ExprKind::Name(_) => {}
+        expr::ExprKind::Neg(a) => set_span(a, span),
+        expr::ExprKind::Binary(_, a, b) => {
+            set_span(a, span);
+            set_span(b, span);
+        }
+        expr::ExprKind::Call(_, args) => args.iter_mut().for_each(|a| set_span(a, span)),
+    }
+}
+
+/// One elementary transform as written: its name, the name's span, its arguments.
+pub struct RawStep {
+    /// `tx`, `rz`, `ra`, ...
+    pub name: String,
+    /// Span of the whole `rz(...)` in the file.
+    pub span: Span,
+    /// Span of the name in the file.
+    pub name_span: Span,
+    /// The arguments.
+    pub args: Vec<Expr>,
+}
+
+/// Parses a frame string: elementary transforms separated by white space.
+pub fn parse_frame(source: &str, s: &Spanned<String>) -> Result<Vec<RawStep>, Diagnostic> {
+    let offset = content_offset(source, s);
+    let whole = s.span();
+    let text = s.get_ref();
+    let mut p = Parser::new(text);
+    let mut steps = Vec::new();
+    let fail = |e: SyntaxError| syntax_diagnostic(e, offset, &whole);
+    loop {
+        p.skip_ws();
+        let start = p.pos;
+        match p.peek() {
+            None => break,
+            Some(c) if c.is_alphabetic() => {}
+            Some(_) => {
+                return Err(fail(SyntaxError {
+                    message: "expected an elementary transform such as `rz(q1)` or `tx(0.5)`"
+                        .into(),
+                    span: p.error_here("").span,
+                    help: Some(STEP_HELP.into()),
+                }));
+            }
+        }
+        let name = p.ident();
+        let name_span = start..p.pos;
+        p.expect('(', &format!("`(` after `{name}`"))
+            .map_err(fail)?;
+        let mut args = vec![p.expr().map_err(fail)?];
+        loop {
+            p.skip_ws();
+            if p.peek() == Some(',') {
+                p.pos += 1;
+                args.push(p.expr().map_err(fail)?);
+            } else {
+                break;
+            }
+        }
+        p.expect(')', "`,` or `)`").map_err(fail)?;
+        let span = start..p.pos;
+        for a in &mut args {
+            match offset {
+                Some(o) => a.shift(o),
+                None => set_span(a, &whole),
+            }
+        }
+        steps.push(RawStep {
+            name,
+            span: file_span(offset, &whole, &span),
+            name_span: file_span(offset, &whole, &name_span),
+            args,
+        });
+    }
+    Ok(steps)
+}
+
+/// What the frame syntax accepts, for help texts.
+pub const STEP_HELP: &str = "a frame is a sequence of tx(d) ty(d) tz(d) (shifts), rx(a) ry(a) rz(a) (rotations), ta(x, y, z, d) and ra(x, y, z, a) (along or about the axis (x, y, z)), separated by spaces";
+
+/// Whether `name` is a plain identifier (`[A-Za-z_][A-Za-z0-9_]*`).
+pub fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Rust keywords, which cannot name a module or a variable of generated code.
+pub const RUST_KEYWORDS: &[&str] = &[
+    "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for",
+    "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return",
+    "self", "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where",
+    "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+/// The closest of `candidates` to `name` by edit distance, if close enough to suggest.
+pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    candidates
+        .into_iter()
+        .map(|c| (edit_distance(name, c), c))
+        .filter(|&(d, c)| d <= (c.len().max(name.len()) / 3).max(1))
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, c)| c)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = if ca == b[j] {
+                prev
+            } else {
+                1 + prev.min(row[j]).min(row[j + 1])
+            };
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestions() {
+        assert_eq!(closest("lnk2", ["link1", "link2", "base"]), Some("link2"));
+        assert_eq!(closest("zzzz", ["link1"]), None);
+    }
+}

@@ -1,0 +1,631 @@
+//! Validation of `[[element]]` and `[limits]`.
+
+use super::diagnostic::Diagnostic;
+use super::expr::{Expr, ExprKind};
+use super::schema::{Num, RawCoulomb, RawElement, RawFile, Str};
+use super::source::closest;
+use super::validate::{Ctx, Scope};
+use super::{Damper, Drive, Force, ForceFrame, Friction, Model, Rotor, Spring};
+use toml::Spanned;
+
+/// The element kinds, with the keys each takes (besides `kind`).
+const KINDS: &[(&str, &[&str])] = &[
+    ("drive", &["name", "coordinate"]),
+    ("spring", &["name", "coordinate", "stiffness", "rest"]),
+    ("damper", &["name", "coordinate", "coefficient"]),
+    (
+        "friction",
+        &["name", "coordinate", "value", "positive", "negative"],
+    ),
+    (
+        "rotor",
+        &["name", "drive", "inertia", "ratio", "viscous", "coulomb"],
+    ),
+    ("force", &["name", "body", "at", "force", "moment", "frame"]),
+];
+
+/// The keys present in an element, with their spans.
+fn present(e: &RawElement) -> Vec<(&'static str, std::ops::Range<usize>)> {
+    let mut out = Vec::new();
+    macro_rules! key {
+        ($($f:ident),*) => { $( if let Some(v) = &e.$f { out.push((stringify!($f), v.span())); } )* };
+    }
+    key!(
+        name,
+        coordinate,
+        drive,
+        body,
+        stiffness,
+        rest,
+        coefficient,
+        value,
+        positive,
+        negative,
+        inertia,
+        ratio,
+        viscous,
+        coulomb,
+        at,
+        force,
+        moment,
+        frame
+    );
+    out
+}
+
+impl Ctx<'_> {
+    /// Validates the elements into the model's lists.
+    pub(crate) fn elements(
+        &mut self,
+        raw: &RawFile,
+        model: &mut Model,
+        coords_decl: &Spanned<Vec<Str>>,
+    ) {
+        let mut drives: Vec<Option<Drive>> = vec![None; model.coordinates.len()];
+        let mut names: Vec<String> = Vec::new();
+        let mut rotor_of: Vec<bool> = vec![false; model.coordinates.len()];
+        // Rotors name drives, so drives go first.
+        let mut order: Vec<&Spanned<RawElement>> = raw
+            .elements
+            .iter()
+            .filter(|e| e.get_ref().kind.get_ref() == "drive")
+            .collect();
+        order.extend(
+            raw.elements
+                .iter()
+                .filter(|e| e.get_ref().kind.get_ref() != "drive"),
+        );
+        for el in order {
+            let e = el.get_ref();
+            let kind = e.kind.get_ref().as_str();
+            let Some(&(_, allowed)) = KINDS.iter().find(|(k, _)| *k == kind) else {
+                let kinds: Vec<&str> = KINDS.iter().map(|(k, _)| *k).collect();
+                let help = match closest(kind, kinds.iter().copied()) {
+                    Some(c) => format!("did you mean `{c}`? the kinds are: {}", kinds.join(", ")),
+                    None => format!("the kinds are: {}", kinds.join(", ")),
+                };
+                self.error(
+                    Diagnostic::new(format!("unknown element kind `{kind}`"), e.kind.span())
+                        .label("not an element kind")
+                        .help(help),
+                );
+                continue;
+            };
+            let mut bad_key = false;
+            for (key, span) in present(e) {
+                if !allowed.contains(&key) {
+                    self.error(
+                        Diagnostic::new(format!("a `{kind}` element takes no `{key}`"), span)
+                            .label("not a key of this kind")
+                            .help(format!(
+                                "a `{kind}` element takes: kind, {}",
+                                allowed.join(", ")
+                            )),
+                    );
+                    bad_key = true;
+                }
+            }
+            if bad_key {
+                continue;
+            }
+            if let Some(n) = &e.name {
+                if names.contains(n.get_ref()) {
+                    self.error(
+                        Diagnostic::new(
+                            format!("two elements are named `{}`", n.get_ref()),
+                            n.span(),
+                        )
+                        .label("second element of this name")
+                        .help("element names must be unique"),
+                    );
+                    continue;
+                }
+                names.push(n.get_ref().clone());
+            }
+            let head = el.span();
+            match kind {
+                "drive" => {
+                    let Some(name) = self.required(&e.name, "name", kind, &head) else {
+                        continue;
+                    };
+                    if !super::source::is_identifier(name.get_ref()) {
+                        self.error(
+                            Diagnostic::new(
+                                format!("drive name `{}` is not an identifier", name.get_ref()),
+                                name.span(),
+                            )
+                            .label("not an identifier")
+                            .help("name drives like M1, F_lift"),
+                        );
+                        continue;
+                    }
+                    let Some(c) = self.coordinate_ref(&e.coordinate, kind, &head, model) else {
+                        continue;
+                    };
+                    if let Some(first) = &drives[c] {
+                        self.error(
+                            Diagnostic::new(
+                                format!(
+                                    "coordinate `{}` has two drives",
+                                    model.coordinates[c].name
+                                ),
+                                name.span(),
+                            )
+                            .label("second drive")
+                            .help(format!(
+                                "every coordinate has exactly one drive; `{}` already drives it",
+                                first.name
+                            )),
+                        );
+                        continue;
+                    }
+                    drives[c] = Some(Drive {
+                        name: name.get_ref().clone(),
+                        coordinate: c,
+                        bound: None,
+                    });
+                }
+                "spring" => {
+                    let Some(coordinate) = self.coordinate_ref(&e.coordinate, kind, &head, model)
+                    else {
+                        continue;
+                    };
+                    let Some(stiffness) =
+                        self.required_number(&e.stiffness, "stiffness", kind, &head)
+                    else {
+                        continue;
+                    };
+                    let rest = self.optional_number(&e.rest, "rest", 0.0);
+                    model.springs.push(Spring {
+                        coordinate,
+                        stiffness,
+                        rest,
+                    });
+                }
+                "damper" => {
+                    let Some(coordinate) = self.coordinate_ref(&e.coordinate, kind, &head, model)
+                    else {
+                        continue;
+                    };
+                    let Some(coefficient) =
+                        self.required_number(&e.coefficient, "coefficient", kind, &head)
+                    else {
+                        continue;
+                    };
+                    if !self.non_negative(
+                        coefficient,
+                        e.coefficient.as_ref().map(|n| n.span()),
+                        "a damper coefficient",
+                    ) {
+                        continue;
+                    }
+                    model.dampers.push(Damper {
+                        coordinate,
+                        coefficient,
+                    });
+                }
+                "friction" => {
+                    let Some(coordinate) = self.coordinate_ref(&e.coordinate, kind, &head, model)
+                    else {
+                        continue;
+                    };
+                    let (positive, negative) = match (&e.value, &e.positive, &e.negative) {
+                        (Some(v), None, None) => {
+                            let Some(x) = self.number(v, "friction") else {
+                                continue;
+                            };
+                            (x, x)
+                        }
+                        (None, Some(p), Some(n)) => {
+                            let (Some(p), Some(n)) =
+                                (self.number(p, "friction"), self.number(n, "friction"))
+                            else {
+                                continue;
+                            };
+                            (p, n)
+                        }
+                        _ => {
+                            self.error(
+                                Diagnostic::new("a friction element needs `value`, or both `positive` and `negative`", head.clone())
+                                    .label("friction magnitude missing or given twice")
+                                    .help("write value = 0.5 for equal friction both ways, or positive = 0.5, negative = 0.4"),
+                            );
+                            continue;
+                        }
+                    };
+                    let span = e
+                        .value
+                        .as_ref()
+                        .or(e.positive.as_ref())
+                        .or(e.negative.as_ref());
+                    if !self.non_negative(
+                        positive.min(negative),
+                        span.map(|n| n.span()),
+                        "friction",
+                    ) {
+                        continue;
+                    }
+                    model.frictions.push(Friction {
+                        coordinate,
+                        positive,
+                        negative,
+                    });
+                }
+                "rotor" => {
+                    let Some(d) = self.required(&e.drive, "drive", kind, &head) else {
+                        continue;
+                    };
+                    let Some(c) = drives
+                        .iter()
+                        .position(|x| x.as_ref().is_some_and(|x| &x.name == d.get_ref()))
+                    else {
+                        let known: Vec<&str> =
+                            drives.iter().flatten().map(|x| x.name.as_str()).collect();
+                        let help = match closest(d.get_ref(), known.iter().copied()) {
+                            Some(c) => format!("did you mean `{c}`?"),
+                            None => format!("the drives are: {}", known.join(", ")),
+                        };
+                        self.error(
+                            Diagnostic::new(format!("unknown drive `{}`", d.get_ref()), d.span())
+                                .label("no drive of this name")
+                                .help(help),
+                        );
+                        continue;
+                    };
+                    if rotor_of[c] {
+                        self.error(
+                            Diagnostic::new(
+                                format!("drive `{}` has two rotors", d.get_ref()),
+                                d.span(),
+                            )
+                            .label("second rotor")
+                            .help("a drive has at most one rotor"),
+                        );
+                        continue;
+                    }
+                    rotor_of[c] = true;
+                    let inertia = self.optional_number(&e.inertia, "rotor inertia", 0.0);
+                    let ratio = self.optional_number(&e.ratio, "gear ratio", 1.0);
+                    let viscous = self.optional_number(&e.viscous, "viscous friction", 0.0);
+                    let (cp, cn) = self.coulomb(&e.coulomb);
+                    let ok = self.non_negative(
+                        inertia,
+                        e.inertia.as_ref().map(|n| n.span()),
+                        "a rotor inertia",
+                    ) && self.non_negative(
+                        viscous,
+                        e.viscous.as_ref().map(|n| n.span()),
+                        "motor viscous friction",
+                    ) && self.non_negative(
+                        cp.min(cn),
+                        e.coulomb.as_ref().map(|c| c.span()),
+                        "motor Coulomb friction",
+                    );
+                    if ratio == 0.0 {
+                        self.error(Diagnostic::new("a gear ratio of zero", e.ratio.as_ref().map_or(head.clone(), |r| r.span())).label("zero").help("the gear ratio is motor angle per joint angle, e.g. 62.6; it may be negative"));
+                        continue;
+                    }
+                    if ok {
+                        model.rotors.push(Rotor {
+                            coordinate: c,
+                            inertia,
+                            ratio,
+                            viscous,
+                            coulomb_positive: cp,
+                            coulomb_negative: cn,
+                        });
+                    }
+                }
+                "force" => {
+                    let Some(b) = self.required(&e.body, "body", kind, &head) else {
+                        continue;
+                    };
+                    let Some(body) = self.body_ref(b, &model.bodies) else {
+                        continue;
+                    };
+                    let at = match &e.at {
+                        Some(a) => match self.vector(a, "point of application") {
+                            Some(v) => v,
+                            None => continue,
+                        },
+                        None => [0.0; 3],
+                    };
+                    let Some(force) = self.varying_vector(e.force.as_ref(), "force") else {
+                        continue;
+                    };
+                    let Some(moment) = self.varying_vector(e.moment.as_ref(), "moment") else {
+                        continue;
+                    };
+                    if e.force.is_none() && e.moment.is_none() {
+                        self.error(Diagnostic::new("a force element needs `force` or `moment`", head.clone()).label("nothing acts").help("write force = [fx, fy, fz] and/or moment = [mx, my, mz]; components may use t and the coordinates"));
+                        continue;
+                    }
+                    let frame = match e.frame.as_ref().map(|f| (f.get_ref().as_str(), f.span())) {
+                        None | Some(("world", _)) => ForceFrame::World,
+                        Some(("body", _)) => ForceFrame::Body,
+                        Some((other, span)) => {
+                            self.error(Diagnostic::new(format!("unknown force frame `{other}`"), span).label("not a frame").help("frame is \"world\" (absolute axes, the default) or \"body\" (the body's axes)"));
+                            continue;
+                        }
+                    };
+                    model.forces.push(Force {
+                        name: e.name.as_ref().map(|n| n.get_ref().clone()),
+                        body,
+                        at,
+                        force,
+                        moment,
+                        frame,
+                    });
+                }
+                _ => unreachable!("kinds are checked above"),
+            }
+        }
+        for (c, d) in drives.iter().enumerate() {
+            if d.is_none() && c < model.coordinates.len() {
+                let name = &model.coordinates[c].name;
+                let span = coords_decl
+                    .get_ref()
+                    .get(c)
+                    .map_or(coords_decl.span(), |s| s.span());
+                self.error(
+                    Diagnostic::new(format!("coordinate `{name}` has no drive"), span)
+                        .label("no drive acts on it")
+                        .help(format!("add\n[[element]]\nkind = \"drive\"\nname = \"M_{name}\"\ncoordinate = \"{name}\"")),
+                );
+            }
+        }
+        model.drives = drives.into_iter().flatten().collect();
+    }
+
+    fn required<'s>(
+        &mut self,
+        v: &'s Option<Str>,
+        key: &str,
+        kind: &str,
+        head: &std::ops::Range<usize>,
+    ) -> Option<&'s Str> {
+        if v.is_none() {
+            self.error(
+                Diagnostic::new(
+                    format!("this `{kind}` element has no `{key}`"),
+                    head.clone(),
+                )
+                .label(format!("`{key}` missing"))
+                .help(format!("add {key} = ... to the element")),
+            );
+        }
+        v.as_ref()
+    }
+
+    fn required_number(
+        &mut self,
+        v: &Option<Num>,
+        key: &str,
+        kind: &str,
+        head: &std::ops::Range<usize>,
+    ) -> Option<f64> {
+        match v {
+            Some(n) => self.number(n, key),
+            None => {
+                self.error(
+                    Diagnostic::new(
+                        format!("this `{kind}` element has no `{key}`"),
+                        head.clone(),
+                    )
+                    .label(format!("`{key}` missing"))
+                    .help(format!("add {key} = ... to the element")),
+                );
+                None
+            }
+        }
+    }
+
+    fn optional_number(&mut self, v: &Option<Num>, what: &str, default: f64) -> f64 {
+        v.as_ref()
+            .and_then(|n| self.number(n, what))
+            .unwrap_or(default)
+    }
+
+    fn non_negative(&mut self, x: f64, at: Option<std::ops::Range<usize>>, what: &str) -> bool {
+        if x >= 0.0 {
+            return true;
+        }
+        let span = at.unwrap_or(0..0);
+        self.error(
+            Diagnostic::new(format!("{what} is negative ({x})"), span)
+                .label("negative")
+                .help(format!(
+                    "{what} is a magnitude: zero or positive; the direction follows from the motion"
+                )),
+        );
+        false
+    }
+
+    fn coordinate_ref(
+        &mut self,
+        v: &Option<Str>,
+        kind: &str,
+        head: &std::ops::Range<usize>,
+        model: &Model,
+    ) -> Option<usize> {
+        let s = self.required(v, "coordinate", kind, head)?;
+        match model.coordinate_index(s.get_ref()) {
+            Some(i) => Some(i),
+            None => {
+                let known: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
+                let help = match closest(s.get_ref(), known.iter().copied()) {
+                    Some(c) => format!("did you mean `{c}`?"),
+                    None => format!("the coordinates are: {}", known.join(", ")),
+                };
+                self.error(
+                    Diagnostic::new(format!("unknown coordinate `{}`", s.get_ref()), s.span())
+                        .label("not a coordinate")
+                        .help(help),
+                );
+                None
+            }
+        }
+    }
+
+    fn coulomb(&mut self, v: &Option<Spanned<RawCoulomb>>) -> (f64, f64) {
+        let Some(c) = v else { return (0.0, 0.0) };
+        match c.get_ref() {
+            RawCoulomb::One(n) => {
+                let x = self
+                    .number(&Spanned::new(c.span(), n.clone()), "Coulomb friction")
+                    .unwrap_or(0.0);
+                (x, x)
+            }
+            RawCoulomb::Pair(list) if list.len() == 2 => {
+                let p = self
+                    .number(&Spanned::new(c.span(), list[0].clone()), "Coulomb friction")
+                    .unwrap_or(0.0);
+                let n = self
+                    .number(&Spanned::new(c.span(), list[1].clone()), "Coulomb friction")
+                    .unwrap_or(0.0);
+                (p, n)
+            }
+            RawCoulomb::Pair(list) => {
+                self.error(Diagnostic::new(format!("Coulomb friction takes one value or two, found {}", list.len()), c.span()).label("wrong length").help("write coulomb = 0.4 or coulomb = [0.395, 0.435] (positive rates, negative rates; magnitudes)"));
+                (0.0, 0.0)
+            }
+        }
+    }
+
+    fn varying_vector(
+        &mut self,
+        list: Option<&Spanned<Vec<Num>>>,
+        what: &str,
+    ) -> Option<[Expr; 3]> {
+        let zero = || Expr {
+            kind: ExprKind::Num(0.0),
+            span: 0..0,
+        };
+        let Some(list) = list else {
+            return Some([zero(), zero(), zero()]);
+        };
+        let items = list.get_ref();
+        if items.len() != 3 {
+            self.error(
+                Diagnostic::new(
+                    format!("{what} needs 3 components, found {}", items.len()),
+                    list.span(),
+                )
+                .label("not a 3-vector")
+                .help("write [x, y, z]; components may use t and the coordinates"),
+            );
+            return None;
+        }
+        let mut out = Vec::new();
+        for n in items {
+            out.push(self.varying(n, Scope::CoordinatesAndTime)?);
+        }
+        out.try_into().ok()
+    }
+
+    /// Validates `[limits]` into the coordinates and drives.
+    pub(crate) fn limits(&mut self, raw: &RawFile, model: &mut Model) {
+        for (k, l) in &raw.limits {
+            let name = k.get_ref();
+            let l = l.get_ref();
+            if let Some(c) = model.coordinate_index(name) {
+                if let Some(b) = &l.bound {
+                    self.error(Diagnostic::new(format!("`{name}` is a coordinate: `bound` limits drives"), b.span()).label("bound of a coordinate").help("limit a coordinate with range = [min, max] and rate = max |rate|; a drive with bound = max |value|"));
+                    continue;
+                }
+                if let Some(r) = &l.range {
+                    if r.get_ref().len() != 2 {
+                        self.error(
+                            Diagnostic::new(
+                                format!("a range has 2 values, found {}", r.get_ref().len()),
+                                r.span(),
+                            )
+                            .label("not [min, max]")
+                            .help("write range = [min, max]"),
+                        );
+                        continue;
+                    }
+                    let (Some(lo), Some(hi)) = (
+                        self.number(&r.get_ref()[0], "range"),
+                        self.number(&r.get_ref()[1], "range"),
+                    ) else {
+                        continue;
+                    };
+                    if lo >= hi {
+                        self.error(
+                            Diagnostic::new(
+                                format!("range of `{name}` is empty: {lo} ≥ {hi}"),
+                                r.span(),
+                            )
+                            .label("min is not below max")
+                            .help("write range = [min, max] with min < max"),
+                        );
+                        continue;
+                    }
+                    model.coordinates[c].range = Some((lo, hi));
+                }
+                if let Some(r) = &l.rate {
+                    let Some(v) = self.number(r, "rate limit") else {
+                        continue;
+                    };
+                    if v <= 0.0 {
+                        self.error(
+                            Diagnostic::new(format!("rate limit of `{name}` is {v}"), r.span())
+                                .label("not positive")
+                                .help("rate is the largest |rate| allowed, a positive number"),
+                        );
+                        continue;
+                    }
+                    model.coordinates[c].max_rate = Some(v);
+                }
+            } else if let Some(d) = model.drives.iter().position(|d| &d.name == name) {
+                if l.range.is_some() || l.rate.is_some() {
+                    self.error(
+                        Diagnostic::new(
+                            format!("`{name}` is a drive: it takes only `bound`"),
+                            k.span(),
+                        )
+                        .label("range or rate of a drive")
+                        .help("limit a drive with bound = largest |value|"),
+                    );
+                    continue;
+                }
+                if let Some(b) = &l.bound {
+                    let Some(v) = self.number(b, "drive bound") else {
+                        continue;
+                    };
+                    if v <= 0.0 {
+                        self.error(
+                            Diagnostic::new(format!("bound of `{name}` is {v}"), b.span())
+                                .label("not positive")
+                                .help(
+                                    "bound is the largest |value| of the drive, a positive number",
+                                ),
+                        );
+                        continue;
+                    }
+                    model.drives[d].bound = Some(v);
+                }
+            } else {
+                let mut known: Vec<&str> =
+                    model.coordinates.iter().map(|c| c.name.as_str()).collect();
+                known.extend(model.drives.iter().map(|d| d.name.as_str()));
+                let help = match closest(name, known.iter().copied()) {
+                    Some(c) => format!("did you mean `{c}`?"),
+                    None => format!(
+                        "limits are keyed by coordinates and drives: {}",
+                        known.join(", ")
+                    ),
+                };
+                self.error(
+                    Diagnostic::new(
+                        format!("`{name}` in [limits] is neither a coordinate nor a drive"),
+                        k.span(),
+                    )
+                    .label("unknown name")
+                    .help(help),
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,213 @@
+//! The scalar type of generated code.
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A real number as generated code sees it.
+///
+/// Generated functions are generic over `S: Scalar`, so the same straight-line code runs on
+/// plain `f64` and on jets (numbers that carry their time derivatives along). Every operation
+/// the symbolic engine can emit maps to one method or operator here, which is what lets the
+/// interpreter and the generated code agree to the last bit: both call exactly these.
+///
+/// Mixed operations with an `f64` constant (`x * 0.4318`) are operators of their own, so a jet
+/// multiplied by a constant costs a scaling, not a full jet product.
+///
+/// ```
+/// use kidym_runtime::Scalar;
+/// fn hypot<S: Scalar>(x: S, y: S) -> S {
+///     (x * x + y * y).sqrt()
+/// }
+/// assert_eq!(hypot(3.0, 4.0), 5.0);
+/// ```
+pub trait Scalar:
+    Copy
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+    + Mul<f64, Output = Self>
+    + Div<f64, Output = Self>
+{
+    /// The constant `v` (all derivatives zero).
+    fn cst(v: f64) -> Self;
+    /// The value, without derivatives.
+    fn value(self) -> f64;
+    /// Sine.
+    fn sin(self) -> Self;
+    /// Cosine.
+    fn cos(self) -> Self;
+    /// Sine and cosine of one angle, computed together.
+    fn sin_cos(self) -> (Self, Self);
+    /// Tangent.
+    fn tan(self) -> Self;
+    /// Arcsine, in [−π/2, π/2].
+    fn asin(self) -> Self;
+    /// Arccosine, in [0, π].
+    fn acos(self) -> Self;
+    /// Arctangent, in (−π/2, π/2).
+    fn atan(self) -> Self;
+    /// Four-quadrant arctangent of `self / x`, in (−π, π].
+    fn atan2(self, x: Self) -> Self;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Exponential.
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// −1, 0 or 1 by the sign of the value (0 at 0); its derivatives are zero.
+    fn sign(self) -> Self;
+    /// `self` raised to a real power.
+    fn powf(self, e: Self) -> Self;
+}
+
+/// The math functions of `f64`: std's (the platform's libm) with the `std` feature,
+/// the `libm` crate without it. One build uses one of them everywhere, so generated code
+/// and interpreter agree bit for bit.
+#[cfg(feature = "std")]
+mod f64_math {
+    pub fn sin(x: f64) -> f64 {
+        x.sin()
+    }
+    pub fn cos(x: f64) -> f64 {
+        x.cos()
+    }
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        x.sin_cos()
+    }
+    pub fn tan(x: f64) -> f64 {
+        x.tan()
+    }
+    pub fn asin(x: f64) -> f64 {
+        x.asin()
+    }
+    pub fn acos(x: f64) -> f64 {
+        x.acos()
+    }
+    pub fn atan(x: f64) -> f64 {
+        x.atan()
+    }
+    pub fn atan2(y: f64, x: f64) -> f64 {
+        y.atan2(x)
+    }
+    pub fn sqrt(x: f64) -> f64 {
+        x.sqrt()
+    }
+    pub fn exp(x: f64) -> f64 {
+        x.exp()
+    }
+    pub fn ln(x: f64) -> f64 {
+        x.ln()
+    }
+    pub fn powf(x: f64, e: f64) -> f64 {
+        x.powf(e)
+    }
+}
+
+#[cfg(not(feature = "std"))]
+mod f64_math {
+    pub use libm::{acos, asin, atan, atan2, cos, exp, log as ln, pow as powf, sin, sqrt, tan};
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        libm::sincos(x)
+    }
+}
+
+impl Scalar for f64 {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        f64_math::sin(self)
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        f64_math::cos(self)
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64_math::sin_cos(self)
+    }
+    #[inline(always)]
+    fn tan(self) -> Self {
+        f64_math::tan(self)
+    }
+    #[inline(always)]
+    fn asin(self) -> Self {
+        f64_math::asin(self)
+    }
+    #[inline(always)]
+    fn acos(self) -> Self {
+        f64_math::acos(self)
+    }
+    #[inline(always)]
+    fn atan(self) -> Self {
+        f64_math::atan(self)
+    }
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        f64_math::atan2(self, x)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64_math::sqrt(self)
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        f64_math::exp(self)
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        f64_math::ln(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        if self < 0.0 { -self } else { self }
+    }
+    #[inline(always)]
+    fn sign(self) -> Self {
+        if self > 0.0 {
+            1.0
+        } else if self < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    }
+    #[inline(always)]
+    fn powf(self, e: Self) -> Self {
+        f64_math::powf(self, e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Scalar;
+
+    #[test]
+    fn sign_is_zero_at_zero_and_keeps_nan_out() {
+        assert_eq!(Scalar::sign(0.0_f64), 0.0);
+        assert_eq!(Scalar::sign(-0.0_f64), 0.0);
+        assert_eq!(Scalar::sign(-3.0_f64), -1.0);
+        assert_eq!(Scalar::sign(2.0_f64), 1.0);
+    }
+
+    #[test]
+    fn sin_cos_matches_separate_calls() {
+        for &x in &[0.0, 0.3, -1.7, 3.0, 100.0] {
+            let (s, c) = Scalar::sin_cos(x);
+            assert_eq!(s, Scalar::sin(x));
+            assert_eq!(c, Scalar::cos(x));
+        }
+    }
+}
