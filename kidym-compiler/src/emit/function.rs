@@ -11,8 +11,8 @@ use std::collections::HashSet;
 pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> TokenStream {
     let names = Names::new(&f.program);
     let name = format_ident!("{}", f.name);
-    let doc = &f.doc;
-    let dof = coordinates.len();
+    let doc = format!(" {}", f.doc);
+    let dof = Literal::usize_unsuffixed(coordinates.len());
     let mut params = Vec::new();
     let mut arrays = Vec::new();
     let mut patterns = Vec::new();
@@ -49,7 +49,10 @@ pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> 
         .collect();
     let (ret, value) = match f.shape {
         Shape::Scalar => (quote!(S), quote!(#(#outs)*)),
-        Shape::Vector(n) => (quote!([S; #n]), quote!([#(#outs),*])),
+        Shape::Vector(n) => {
+            let n = Literal::usize_unsuffixed(n);
+            (quote!([S; #n]), quote!([#(#outs),*]))
+        }
         Shape::Pose => {
             let (p, q) = outs.split_at(3.min(outs.len()));
             (
@@ -62,10 +65,12 @@ pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> 
                 let (p, q) = (&c[..3], &c[3..]);
                 quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] })
             });
+            let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Pose<S>; #n]), quote!([#(#items),*]))
         }
         Shape::Points(n) => {
             let items = outs.chunks(3).map(|c| quote!([#(#c),*]));
+            let n = Literal::usize_unsuffixed(n);
             (quote!([[S; 3]; #n]), quote!([#(#items),*]))
         }
         Shape::Twists(n) => {
@@ -73,6 +78,7 @@ pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> 
                 let (v, w) = (&c[..3], &c[3..]);
                 quote!(#runtime::Twist { linear: [#(#v),*], angular: [#(#w),*] })
             });
+            let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Twist<S>; #n]), quote!([#(#items),*]))
         }
     };
@@ -134,14 +140,10 @@ fn instr(i: &crate::sym::Instr, names: &Names) -> TokenStream {
 }
 
 /// A float literal in its shortest round-trip form (always with a `.` or an exponent).
-fn float(c: f64) -> TokenStream {
+pub(crate) fn float(c: f64) -> TokenStream {
     let text = format!("{c:?}");
     let lit: Literal = text.parse().unwrap_or_else(|_| Literal::f64_unsuffixed(c));
-    if c < 0.0 {
-        quote!((#lit))
-    } else {
-        quote!(#lit)
-    }
+    quote!(#lit)
 }
 
 fn ident(name: &str) -> Ident {
@@ -166,26 +168,35 @@ impl Names {
                 })
             })
             .unwrap_or("tmp_");
-        let mut slots: Vec<Ident> = (0..p.slots)
-            .map(|i| ident(&format!("{prefix}{i}")))
-            .collect();
+        let mut slots: Vec<Option<Ident>> = vec![None; p.slots as usize];
         // sin/cos of an input read as `s_q1`, `c_q1` when those names are free.
         for ins in &p.instrs {
             if let (Op::SinCos, Arg::Input(k)) = (ins.op, ins.a) {
                 let base = &p.inputs[k as usize];
                 let (s, c) = (format!("s_{base}"), format!("c_{base}"));
                 if !taken.contains(s.as_str()) && !taken.contains(c.as_str()) {
-                    slots[ins.dst as usize] = ident(&s);
-                    slots[ins.dst as usize + 1] = ident(&c);
+                    slots[ins.dst as usize] = Some(ident(&s));
+                    slots[ins.dst as usize + 1] = Some(ident(&c));
                 }
             }
             if let (Op::Call(f @ (Func::Sin | Func::Cos)), Arg::Input(k)) = (ins.op, ins.a) {
                 let n = format!("{}_{}", &f.name()[..1], p.inputs[k as usize]);
                 if !taken.contains(n.as_str()) {
-                    slots[ins.dst as usize] = ident(&n);
+                    slots[ins.dst as usize] = Some(ident(&n));
                 }
             }
         }
+        // The remaining slots are numbered densely in order of appearance.
+        let mut next = 0;
+        let slots = slots
+            .into_iter()
+            .map(|s| {
+                s.unwrap_or_else(|| {
+                    next += 1;
+                    ident(&format!("{prefix}{}", next - 1))
+                })
+            })
+            .collect();
         Names {
             inputs: p.inputs.iter().map(|n| ident(n)).collect(),
             slots,

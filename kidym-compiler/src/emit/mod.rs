@@ -11,7 +11,6 @@ mod module;
 pub use function::function;
 pub use module::module;
 
-use proc_macro2::TokenStream;
 
 /// Formats generated tokens as Rust source (prettyplease).
 pub fn pretty(tokens: &TokenStream) -> Result<String, String> {
@@ -19,3 +18,6 @@ pub fn pretty(tokens: &TokenStream) -> Result<String, String> {
         syn::parse2(tokens.clone()).map_err(|e| format!("generated code does not parse: {e}"))?;
     Ok(prettyplease::unparse(&file))
 }
+
+/// Token streams, re-exported so that users of [`module`] need no `proc-macro2` dependency.
+pub use proc_macro2::TokenStream;

@@ -1,0 +1,94 @@
+//! The `kidym` command-line tool: runs any model file through the compiler and the
+//! interpreter, without recompiling.
+
+mod check;
+mod states;
+
+use clap::{Parser, Subcommand};
+use kidym::compiler::{self, Compiled};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// kidym — symbolic model compiler for robot manipulators.
+#[derive(Parser)]
+#[command(name = "kidym", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a model and print a summary with the operation counts of its functions.
+    Check {
+        /// The model file (.toml).
+        model: PathBuf,
+    },
+    /// Print the Rust code `kidym::model!` generates for a model, formatted.
+    Expand {
+        /// The model file (.toml).
+        model: PathBuf,
+    },
+    /// Forward kinematics: the pose of a body for each state of a CSV file.
+    Fk {
+        /// The model file (.toml).
+        model: PathBuf,
+        /// CSV with one column per coordinate (extra columns are ignored).
+        #[arg(long)]
+        states: PathBuf,
+        /// The body (default: the last body of the model).
+        #[arg(long)]
+        body: Option<String>,
+    },
+    /// Inverse dynamics: the drive values for each state of a CSV file.
+    Dynamics {
+        /// The model file (.toml).
+        model: PathBuf,
+        /// CSV with columns <q>, <q>_v, <q>_a for every coordinate (and `t` if the model's
+        /// given forces depend on time).
+        #[arg(long)]
+        states: PathBuf,
+    },
+}
+
+/// A failure to report: the text and the exit code.
+pub struct Failure(pub String);
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Check { model } => check::check(&model),
+        Command::Expand { model } => expand(&model),
+        Command::Fk { model, states, body } => states::fk(&model, &states, body.as_deref()),
+        Command::Dynamics { model, states } => states::dynamics(&model, &states),
+    };
+    match result {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(Failure(text)) => {
+            eprint!("{text}");
+            if !text.ends_with('\n') {
+                eprintln!();
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Compiles a model file, or renders its problems.
+pub fn load(path: &Path) -> Result<Compiled, Failure> {
+    compiler::compile_file(path).map_err(|d| Failure(d.render()))
+}
+
+fn expand(path: &Path) -> Result<String, Failure> {
+    let c = load(path)?;
+    let runtime = quote_runtime();
+    let tokens = compiler::emit::module(&c, None, &runtime);
+    compiler::emit::pretty(&tokens).map_err(Failure)
+}
+
+fn quote_runtime() -> compiler::emit::TokenStream {
+    "::kidym::runtime".parse().unwrap_or_default()
+}

@@ -1,0 +1,128 @@
+//! `kidym fk` and `kidym dynamics`: evaluate a model on states read from CSV.
+
+use crate::{Failure, load};
+use kidym::compiler::eval::Interpreted;
+use kidym::compiler::{ArgGroup, Compiled};
+use std::path::Path;
+
+/// The states of a CSV file: for each row, the values of the requested columns.
+struct States {
+    rows: Vec<Vec<f64>>,
+}
+
+/// Reads the named columns (any order, extra columns ignored) of a CSV file with a header.
+fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
+    let file = path.display();
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| Failure(format!("error: cannot read states file `{file}`: {e}")))?;
+    let header = reader.headers().map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?.clone();
+    let mut index = Vec::new();
+    let mut missing = Vec::new();
+    for c in columns {
+        match header.iter().position(|h| h == c) {
+            Some(i) => index.push(i),
+            None => missing.push(c.as_str()),
+        }
+    }
+    if !missing.is_empty() {
+        let have: Vec<&str> = header.iter().collect();
+        return Err(Failure(format!(
+            "error: `{file}` lacks the column{} {}\n  = note: its header is: {}\n  = help: give one column per coordinate named after it, and <name>_v, <name>_a for rates and accelerations",
+            if missing.len() == 1 { "" } else { "s" },
+            missing.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", "),
+            have.join(",")
+        )));
+    }
+    let mut rows = Vec::new();
+    for (r, record) in reader.records().enumerate() {
+        let line = r + 2;
+        let record = record.map_err(|e| Failure(format!("error: `{file}` line {line}: {e}")))?;
+        let mut row = Vec::with_capacity(index.len());
+        for (&i, name) in index.iter().zip(columns) {
+            let cell = record.get(i).unwrap_or("");
+            match cell.parse::<f64>() {
+                Ok(v) if v.is_finite() => row.push(v),
+                _ => {
+                    return Err(Failure(format!(
+                        "error: `{file}` line {line}, column `{name}`: `{cell}` is not a finite number"
+                    )));
+                }
+            }
+        }
+        rows.push(row);
+    }
+    Ok(States { rows })
+}
+
+fn names(c: &Compiled, suffix: &str) -> Vec<String> {
+    c.model.coordinates.iter().map(|q| format!("{}{suffix}", q.name)).collect()
+}
+
+/// Shortest text that reads back as the same f64.
+fn number(v: f64) -> String {
+    format!("{v:?}")
+}
+
+/// Rejects non-finite results (a state outside the model's domain), naming the line.
+fn finite(values: &[f64], line: usize) -> Result<(), Failure> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Failure(format!("error: the state on line {line} gives a non-finite result: {values:?}")))
+    }
+}
+
+/// `kidym fk`.
+pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Failure> {
+    let c = load(model)?;
+    let b = match body {
+        None => c.tool,
+        Some(name) => c.model.body_index(name).ok_or_else(|| {
+            let known: Vec<&str> = c.model.bodies.iter().map(|b| b.name.as_str()).collect();
+            Failure(format!("error: model `{}` has no body `{name}`\n  = help: the bodies are: {}", c.model.name, known.join(", ")))
+        })?,
+    };
+    let s = read_states(states, &names(&c, ""))?;
+    let interp = Interpreted::new(c);
+    let mut out = String::from("x,y,z,qw,qx,qy,qz\n");
+    for (r, q) in s.rows.iter().enumerate() {
+        let all = interp.call("body_poses", &[q]).unwrap_or_default();
+        let pose = &all[7 * b..7 * b + 7];
+        finite(pose, r + 2)?;
+        out.push_str(&pose.iter().map(|&v| number(v)).collect::<Vec<_>>().join(","));
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// `kidym dynamics`.
+pub fn dynamics(model: &Path, states: &Path) -> Result<String, Failure> {
+    let c = load(model)?;
+    let dof = c.model.dof();
+    let f = c.function("inverse_dynamics").ok_or_else(|| Failure("error: no inverse dynamics".into()))?;
+    let t_index = f.args.iter().position(|a| *a == ArgGroup::Time);
+    let uses_time = f.program.instrs.iter().any(|i| {
+        [i.a, i.b].iter().any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0))
+    }) || f.program.outputs.iter().any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0));
+    let mut columns = names(&c, "");
+    columns.extend(names(&c, "_v"));
+    columns.extend(names(&c, "_a"));
+    if uses_time {
+        columns.push("t".into());
+    }
+    let s = read_states(states, &columns)?;
+    let header: Vec<&str> = c.model.drives.iter().map(|d| d.name.as_str()).collect();
+    let mut out = header.join(",") + "\n";
+    let interp = Interpreted::new(c);
+    let mut tau = vec![0.0; dof];
+    for (r, row) in s.rows.iter().enumerate() {
+        let t = if uses_time { row[3 * dof] } else { 0.0 };
+        kidym::runtime::Model::inverse_dynamics(&interp, t, &row[..dof], &row[dof..2 * dof], &row[2 * dof..3 * dof], &mut tau);
+        finite(&tau, r + 2)?;
+        out.push_str(&tau.iter().map(|&v| number(v)).collect::<Vec<_>>().join(","));
+        out.push('\n');
+    }
+    Ok(out)
+}
