@@ -149,20 +149,32 @@ pub fn parse(text: &str) -> Result<Expr, SyntaxError> {
     let e = p.expr()?;
     p.skip_ws();
     if p.pos < text.len() {
-        return Err(p.error_here("expected an operator or the end of the expression"));
+        return Err(p.error_here(&format!(
+            "expected an operator or the end of the expression, found {}",
+            p.found()
+        )));
     }
     Ok(e)
 }
+
+/// How deeply expressions may nest (parentheses, signs, powers): deeper input is rejected
+/// rather than risking the stack.
+pub const MAX_DEPTH: usize = 200;
 
 /// A recursive-descent parser over the bytes of one string.
 pub(crate) struct Parser<'a> {
     pub(crate) text: &'a str,
     pub(crate) pos: usize,
+    depth: usize,
 }
 
 impl<'a> Parser<'a> {
     pub(crate) fn new(text: &'a str) -> Self {
-        Parser { text, pos: 0 }
+        Parser {
+            text,
+            pos: 0,
+            depth: 0,
+        }
     }
 
     pub(crate) fn skip_ws(&mut self) {
@@ -202,7 +214,15 @@ impl<'a> Parser<'a> {
         if self.eat(c) {
             Ok(())
         } else {
-            Err(self.error_here(&format!("expected {what}")))
+            Err(self.error_here(&format!("expected {what}, found {}", self.found())))
+        }
+    }
+
+    /// What is at the current position, for messages: `` `x` `` or "the end".
+    pub(crate) fn found(&self) -> String {
+        match self.peek() {
+            Some(c) => format!("`{c}`"),
+            None => "the end".to_string(),
         }
     }
 
@@ -238,6 +258,19 @@ impl<'a> Parser<'a> {
 
     fn unary(&mut self) -> Result<Expr, SyntaxError> {
         self.skip_ws();
+        if self.depth >= MAX_DEPTH {
+            return Err(SyntaxError {
+                help: Some("split the expression into parameters".into()),
+                ..self.error_here(&format!("expression nested more than {MAX_DEPTH} levels deep"))
+            });
+        }
+        self.depth += 1;
+        let e = self.unary_inner();
+        self.depth -= 1;
+        e
+    }
+
+    fn unary_inner(&mut self) -> Result<Expr, SyntaxError> {
         let start = self.pos;
         if self.eat('-') {
             let e = self.unary()?;
@@ -279,12 +312,18 @@ impl<'a> Parser<'a> {
             Some('(') => {
                 self.pos += 1;
                 let mut e = self.expr()?;
-                self.expect(')', "`)` to close the parenthesis")?;
+                self.expect(')', "`)` to close the parenthesis")
+                    .map_err(|e| SyntaxError {
+                        help: Some("add the missing `)`".into()),
+                        ..e
+                    })?;
                 e.span = start..self.pos;
                 Ok(e)
             }
-            Some(_) => Err(self.error_here("expected a number, a name or `(`")),
-            None => Err(self.error_here("expected a number, a name or `(`, found the end")),
+            Some(_) | None => Err(self.error_here(&format!(
+                "expected a number, a name or `(`, found {}",
+                self.found()
+            ))),
         }
     }
 
@@ -348,10 +387,15 @@ impl<'a> Parser<'a> {
         while self.eat(',') {
             args.push(self.expr()?);
         }
-        self.expect(')', "`,` or `)` in the argument list")?;
+        self.expect(')', &format!("`,` or `)` to close `{name}(`"))?;
         let span = name_span.start..self.pos;
         if args.len() != f.arity() {
             let s = if f.arity() == 1 { "" } else { "s" };
+            let usage = if f == Function::Atan2 {
+                "atan2(y, x)".to_string()
+            } else {
+                format!("{name}(x)")
+            };
             return Err(SyntaxError {
                 message: format!(
                     "`{name}` takes {} argument{s}, found {}",
@@ -359,7 +403,7 @@ impl<'a> Parser<'a> {
                     args.len()
                 ),
                 span,
-                help: None,
+                help: Some(format!("write {usage}")),
             });
         }
         Ok(Expr {
@@ -505,5 +549,15 @@ mod tests {
         assert!(e.message.contains("takes 2 arguments"));
         let e = parse("1 2").unwrap_err();
         assert_eq!(e.span, 2..3);
+    }
+
+    #[test]
+    fn deep_nesting_is_an_error_not_a_stack_overflow() {
+        let deep = format!("{}1{}", "(".repeat(100_000), ")".repeat(100_000));
+        assert!(parse(&deep).unwrap_err().message.contains("nested"));
+        assert!(parse(&"-".repeat(100_000)).is_err());
+        assert!(parse(&"2^".repeat(100_000)).is_err());
+        let ok = format!("{}1{}", "(".repeat(50), ")".repeat(50));
+        assert_eq!(parse(&ok).map(|e| e.kind), Ok(ExprKind::Num(1.0)));
     }
 }

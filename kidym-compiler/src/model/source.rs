@@ -116,7 +116,12 @@ pub fn parse_frame(source: &str, s: &Spanned<String>) -> Result<Vec<RawStep>, Di
         let name = p.ident();
         let name_span = start..p.pos;
         p.expect('(', &format!("`(` after `{name}`"))
-            .map_err(fail)?;
+            .map_err(|e| {
+                fail(SyntaxError {
+                    help: Some(STEP_HELP.into()),
+                    ..e
+                })
+            })?;
         let mut args = vec![p.expr().map_err(fail)?];
         loop {
             p.skip_ws();
@@ -127,7 +132,13 @@ pub fn parse_frame(source: &str, s: &Spanned<String>) -> Result<Vec<RawStep>, Di
                 break;
             }
         }
-        p.expect(')', "`,` or `)`").map_err(fail)?;
+        p.expect(')', &format!("`)` to close `{name}(`"))
+            .map_err(|e| {
+                fail(SyntaxError {
+                    help: Some(format!("close each transform's argument list: {name}(...)")),
+                    ..e
+                })
+            })?;
         let span = start..p.pos;
         for a in &mut args {
             match offset {
