@@ -62,7 +62,7 @@ fn names(c: &Compiled, suffix: &str) -> Vec<String> {
 
 /// Shortest text that reads back as the same f64.
 fn number(v: f64) -> String {
-    format!("{v:?}")
+    format!("{:?}", v + 0.0) // `+ 0.0` prints −0 as 0
 }
 
 /// Rejects non-finite results (a state outside the model's domain), naming the line.
