@@ -118,13 +118,16 @@ pub fn compile_file(path: &std::path::Path) -> Result<Compiled, Diagnostics> {
     }
 }
 
+/// A function before lowering: name, doc, arguments, shape, output expressions.
+type Derived = (&'static str, String, Vec<ArgGroup>, Shape, Vec<ExprId>);
+
 fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
     let nb = model.bodies.len();
     let np = model.points.len();
     let dof = model.dof();
     let tool = nb.saturating_sub(1);
     let mut m = Mechanics::new(&model);
-    let mut out: Vec<(&'static str, String, Vec<ArgGroup>, Shape, Vec<ExprId>)> = Vec::new();
+    let mut out: Vec<Derived> = Vec::new();
     use ArgGroup::*;
     let id = m.inverse_dynamics();
     out.push(("inverse_dynamics", "Inverse dynamics: the drive values (N·m or N, in the order of the coordinates) that realise the accelerations `qdd` at the state `(t, q, qd)`, with gravity and every element of the model.".into(), vec![Time, Coordinates, Rates, Accelerations], Shape::Vector(dof), id));

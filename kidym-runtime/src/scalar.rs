@@ -66,52 +66,12 @@ pub trait Scalar:
     fn powf(self, e: Self) -> Self;
 }
 
-/// The math functions of `f64`: std's (the platform's libm) with the `std` feature,
-/// the `libm` crate without it. One build uses one of them everywhere, so generated code
-/// and interpreter agree bit for bit.
-#[cfg(feature = "std")]
-mod f64_math {
-    pub fn sin(x: f64) -> f64 {
-        x.sin()
-    }
-    pub fn cos(x: f64) -> f64 {
-        x.cos()
-    }
-    pub fn sin_cos(x: f64) -> (f64, f64) {
-        x.sin_cos()
-    }
-    pub fn tan(x: f64) -> f64 {
-        x.tan()
-    }
-    pub fn asin(x: f64) -> f64 {
-        x.asin()
-    }
-    pub fn acos(x: f64) -> f64 {
-        x.acos()
-    }
-    pub fn atan(x: f64) -> f64 {
-        x.atan()
-    }
-    pub fn atan2(y: f64, x: f64) -> f64 {
-        y.atan2(x)
-    }
-    pub fn sqrt(x: f64) -> f64 {
-        x.sqrt()
-    }
-    pub fn exp(x: f64) -> f64 {
-        x.exp()
-    }
-    pub fn ln(x: f64) -> f64 {
-        x.ln()
-    }
-    pub fn powf(x: f64, e: f64) -> f64 {
-        x.powf(e)
-    }
-}
-
-#[cfg(not(feature = "std"))]
+/// The math functions of `f64`: the `libm` crate's, with and without `std`, so that a
+/// generated solver computes the same bits on the robot's `no_std` computer as on the
+/// desktop (and `libm`'s fused `sincos` is faster than separate `sin` and `cos`).
 mod f64_math {
     pub use libm::{acos, asin, atan, atan2, cos, exp, log as ln, pow as powf, sin, sqrt, tan};
+    #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
         libm::sincos(x)
     }

@@ -143,12 +143,14 @@ impl Mechanics<'_> {
     /// coordinate order.
     pub fn inverse_dynamics(&mut self) -> Vec<ExprId> {
         let loads = self.node_loads();
-        let mut tau = self.newton_euler(&loads);
-        for i in 0..tau.len() {
-            let extra = self.element_terms(i);
-            tau[i] = self.g.add(tau[i], extra);
-        }
-        tau
+        let tau = self.newton_euler(&loads);
+        tau.into_iter()
+            .enumerate()
+            .map(|(i, t)| {
+                let extra = self.element_terms(i);
+                self.g.add(t, extra)
+            })
+            .collect()
     }
 
     fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {

@@ -66,26 +66,22 @@ pub fn dot_const(g: &mut Graph, c: [f64; 3], a: V3) -> ExprId {
 
 /// `a × b`.
 pub fn cross(g: &mut Graph, a: V3, b: V3) -> V3 {
-    let mut out = [a[0]; 3];
-    for i in 0..3 {
+    [0, 1, 2].map(|i| {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
         let p = g.mul(a[j], b[k]);
         let q = g.mul(a[k], b[j]);
-        out[i] = g.sub(p, q);
-    }
-    out
+        g.sub(p, q)
+    })
 }
 
 /// `a × c` for a constant vector `c`.
 pub fn cross_const(g: &mut Graph, a: V3, c: [f64; 3]) -> V3 {
-    let mut out = [a[0]; 3];
-    for i in 0..3 {
+    [0, 1, 2].map(|i| {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
         let p = g.scale(c[k], a[j]);
         let q = g.scale(c[j], a[k]);
-        out[i] = g.sub(p, q);
-    }
-    out
+        g.sub(p, q)
+    })
 }
 
 /// `M a`.
@@ -264,14 +260,8 @@ impl Iso {
 
     /// `self ∘ other` (apply `other` first, in `self`'s child frame).
     pub fn then(&self, other: &Iso) -> Iso {
-        let mut r = [[0.0; 3]; 3];
-        let mut p = self.p;
-        for i in 0..3 {
-            for j in 0..3 {
-                r[i][j] = (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum();
-            }
-            p[i] += (0..3).map(|k| self.r[i][k] * other.p[k]).sum::<f64>();
-        }
+        let r = [0, 1, 2].map(|i| [0, 1, 2].map(|j| (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum()));
+        let p = self.apply(other.p);
         let [aw, ax, ay, az] = self.q;
         let [bw, bx, by, bz] = other.q;
         let q = [

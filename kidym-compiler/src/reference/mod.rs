@@ -37,6 +37,9 @@ struct JointAt {
     revolute: bool,
 }
 
+/// A given force at one state: body, point of application, force, moment (absolute frame).
+type GivenForce = (usize, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+
 /// The reference mechanics of a model.
 pub struct Reference<'m> {
     model: &'m Model,
@@ -52,7 +55,8 @@ impl<'m> Reference<'m> {
         for c in 0..n {
             let mut k = Some(c);
             while let Some(b) = k {
-                descends[b][c] = true;
+                let row: &mut Vec<bool> = &mut descends[b];
+                row[c] = true;
                 k = model.bodies[b].parent;
             }
         }
@@ -119,7 +123,7 @@ impl<'m> Reference<'m> {
     }
 
     /// The given forces at time `t`: (body, point of application, force, moment), absolute frame.
-    fn given_forces(&self, t: f64, q: &[f64], bodies: &[BodyMotion]) -> Vec<(usize, Vector3<f64>, Vector3<f64>, Vector3<f64>)> {
+    fn given_forces(&self, t: f64, q: &[f64], bodies: &[BodyMotion]) -> Vec<GivenForce> {
         self.model
             .forces
             .iter()
