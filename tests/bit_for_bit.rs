@@ -14,13 +14,18 @@ kidym::model!("models/welder.toml");
 fn same_bits(what: &str, generated: &[f64], interpreted: &[f64]) {
     assert_eq!(generated.len(), interpreted.len(), "{what}: lengths");
     for (i, (g, s)) in generated.iter().zip(interpreted).enumerate() {
-        assert_eq!(g.to_bits(), s.to_bits(), "{what}[{i}]: generated {g:e}, interpreted {s:e}");
+        assert_eq!(
+            g.to_bits(),
+            s.to_bits(),
+            "{what}[{i}]: generated {g:e}, interpreted {s:e}"
+        );
     }
 }
 
 macro_rules! compare_model {
     ($m:ident, $file:literal) => {{
-        let interp = Interpreted::new(kidym::compiler::compile_file(std::path::Path::new($file)).unwrap());
+        let interp =
+            Interpreted::new(kidym::compiler::compile_file(std::path::Path::new($file)).unwrap());
         let mut rng = Rng::new(2024);
         for _ in 0..10_000 {
             let (t, qv, qdv, qddv) = random_state(&mut rng, $m::DOF);
@@ -28,21 +33,62 @@ macro_rules! compare_model {
             let qd: [f64; $m::DOF] = qdv.clone().try_into().unwrap();
             let qdd: [f64; $m::DOF] = qddv.clone().try_into().unwrap();
             let call = |name: &str, args: &[&[f64]]| interp.call(name, args).unwrap();
-            same_bits("inverse_dynamics", &$m::inverse_dynamics(t, &q, &qd, &qdd), &call("inverse_dynamics", &[&[t], &q, &qd, &qdd]));
-            same_bits("rigid_body_dynamics", &$m::rigid_body_dynamics(&q, &qd, &qdd), &call("rigid_body_dynamics", &[&q, &qd, &qdd]));
-            same_bits("kinetic_energy", &[$m::kinetic_energy(&q, &qd)], &call("kinetic_energy", &[&q, &qd]));
-            same_bits("potential_energy", &[$m::potential_energy(&q)], &call("potential_energy", &[&q]));
-            same_bits("dissipated_power", &[$m::dissipated_power(&q, &qd)], &call("dissipated_power", &[&q, &qd]));
-            same_bits("external_power", &[$m::external_power(t, &q, &qd)], &call("external_power", &[&[t], &q, &qd]));
-            same_bits("forward_kinematics", &$m::forward_kinematics(&q).to_array(), &call("forward_kinematics", &[&q]));
-            let poses: Vec<f64> = $m::body_poses(&q).iter().flat_map(|p| p.to_array()).collect();
+            same_bits(
+                "inverse_dynamics",
+                &$m::inverse_dynamics(t, &q, &qd, &qdd),
+                &call("inverse_dynamics", &[&[t], &q, &qd, &qdd]),
+            );
+            same_bits(
+                "rigid_body_dynamics",
+                &$m::rigid_body_dynamics(&q, &qd, &qdd),
+                &call("rigid_body_dynamics", &[&q, &qd, &qdd]),
+            );
+            same_bits(
+                "kinetic_energy",
+                &[$m::kinetic_energy(&q, &qd)],
+                &call("kinetic_energy", &[&q, &qd]),
+            );
+            same_bits(
+                "potential_energy",
+                &[$m::potential_energy(&q)],
+                &call("potential_energy", &[&q]),
+            );
+            same_bits(
+                "dissipated_power",
+                &[$m::dissipated_power(&q, &qd)],
+                &call("dissipated_power", &[&q, &qd]),
+            );
+            same_bits(
+                "external_power",
+                &[$m::external_power(t, &q, &qd)],
+                &call("external_power", &[&[t], &q, &qd]),
+            );
+            same_bits(
+                "forward_kinematics",
+                &$m::forward_kinematics(&q).to_array(),
+                &call("forward_kinematics", &[&q]),
+            );
+            let poses: Vec<f64> = $m::body_poses(&q)
+                .iter()
+                .flat_map(|p| p.to_array())
+                .collect();
             same_bits("body_poses", &poses, &call("body_poses", &[&q]));
             let points: Vec<f64> = $m::points(&q).iter().flatten().copied().collect();
             same_bits("points", &points, &call("points", &[&q]));
-            let tw: Vec<f64> = $m::body_twists(&q, &qd).iter().flat_map(|p| p.to_array()).collect();
+            let tw: Vec<f64> = $m::body_twists(&q, &qd)
+                .iter()
+                .flat_map(|p| p.to_array())
+                .collect();
             same_bits("body_twists", &tw, &call("body_twists", &[&q, &qd]));
-            let ac: Vec<f64> = $m::body_accelerations(&q, &qd, &qdd).iter().flat_map(|p| p.to_array()).collect();
-            same_bits("body_accelerations", &ac, &call("body_accelerations", &[&q, &qd, &qdd]));
+            let ac: Vec<f64> = $m::body_accelerations(&q, &qd, &qdd)
+                .iter()
+                .flat_map(|p| p.to_array())
+                .collect();
+            same_bits(
+                "body_accelerations",
+                &ac,
+                &call("body_accelerations", &[&q, &qd, &qdd]),
+            );
             // The trait objects agree too.
             let mut a = vec![0.0; $m::DOF];
             let mut b = vec![0.0; $m::DOF];

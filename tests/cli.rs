@@ -8,7 +8,10 @@ use std::process::{Command, Output};
 kidym::model!("models/puma560.toml");
 
 fn kidym(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kidym")).args(args).output().expect("the kidym binary runs")
+    Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args(args)
+        .output()
+        .expect("the kidym binary runs")
 }
 
 fn stdout(o: &Output) -> String {
@@ -32,10 +35,19 @@ fn check_summarises_the_model_with_operation_counts() {
     let o = kidym(&["check", "models/puma560.toml"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    assert!(out.contains("coordinates  6 (q1, q2, q3, q4, q5, q6)"), "{out}");
+    assert!(
+        out.contains("coordinates  6 (q1, q2, q3, q4, q5, q6)"),
+        "{out}"
+    );
     assert!(out.contains("12 (6 drives, 6 rotors)"), "{out}");
-    let line = out.lines().find(|l| l.trim_start().starts_with("rigid_body_dynamics")).unwrap();
-    assert!(line.contains("arithmetic") && line.contains("trig"), "{line}");
+    let line = out
+        .lines()
+        .find(|l| l.trim_start().starts_with("rigid_body_dynamics"))
+        .unwrap();
+    assert!(
+        line.contains("arithmetic") && line.contains("trig"),
+        "{line}"
+    );
 }
 
 #[test]
@@ -46,7 +58,10 @@ fn expand_prints_formatted_rust_with_the_models_names() {
     syn::parse_file(&code).expect("the expansion is valid Rust");
     assert!(code.contains("pub mod puma560 {"));
     assert!(code.contains("pub fn inverse_dynamics<S: ::kidym::runtime::Scalar>("));
-    assert!(code.contains("let (s_q2, c_q2) = q2.sin_cos();"), "sin and cos of q2 are named after it");
+    assert!(
+        code.contains("let (s_q2, c_q2) = q2.sin_cos();"),
+        "sin and cos of q2 are named after it"
+    );
     // One statement per line, as a formatter prints it.
     assert!(code.lines().all(|l| l.len() < 200 || l.contains("///")));
 }
@@ -74,16 +89,30 @@ fn dynamics_reads_columns_in_any_order_and_prints_exact_values() {
         states.push((q, qd, qdd));
     }
     let path = temp_csv("states.csv", &text);
-    let o = kidym(&["dynamics", "models/puma560.toml", "--states", path.to_str().unwrap()]);
+    let o = kidym(&[
+        "dynamics",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("M1,M2,M3,M4,M5,M6"));
     for (line, (q, qd, qdd)) in lines.zip(&states) {
-        let want = puma560::inverse_dynamics(0.0, &q[..].try_into().unwrap(), &qd[..].try_into().unwrap(), &qdd[..].try_into().unwrap());
+        let want = puma560::inverse_dynamics(
+            0.0,
+            &q[..].try_into().unwrap(),
+            &qd[..].try_into().unwrap(),
+            &qdd[..].try_into().unwrap(),
+        );
         let got: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
         for (g, w) in got.iter().zip(&want) {
-            assert_eq!(g.to_bits(), w.to_bits(), "printed values read back to the same bits");
+            assert_eq!(
+                g.to_bits(),
+                w.to_bits(),
+                "printed values read back to the same bits"
+            );
         }
     }
 }
@@ -91,19 +120,38 @@ fn dynamics_reads_columns_in_any_order_and_prints_exact_values() {
 #[test]
 fn missing_columns_are_named() {
     let path = temp_csv("partial.csv", "q1,q2,q3,q4,q5,q6,q1_v\n0,0,0,0,0,0,0\n");
-    let o = kidym(&["dynamics", "models/puma560.toml", "--states", path.to_str().unwrap()]);
+    let o = kidym(&[
+        "dynamics",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("`q2_v`") && err.contains("`q6_a`") && !err.contains("`q1_v`"), "{err}");
+    assert!(
+        err.contains("`q2_v`") && err.contains("`q6_a`") && !err.contains("`q1_v`"),
+        "{err}"
+    );
 }
 
 #[test]
 fn bad_numbers_name_line_and_column() {
-    let path = temp_csv("bad.csv", "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0,0,zero,0,0,0\n");
-    let o = kidym(&["fk", "models/puma560.toml", "--states", path.to_str().unwrap()]);
+    let path = temp_csv(
+        "bad.csv",
+        "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0,0,zero,0,0,0\n",
+    );
+    let o = kidym(&[
+        "fk",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("line 3") && err.contains("`q3`") && err.contains("`zero`"), "{err}");
+    assert!(
+        err.contains("line 3") && err.contains("`q3`") && err.contains("`zero`"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -111,7 +159,12 @@ fn fk_prints_the_pose_of_the_chosen_body() {
     let path = temp_csv("fk.csv", "q6,q5,q4,q3,q2,q1\n0.1,0.2,0.3,0.4,0.5,0.6\n");
     let q = [0.6, 0.5, 0.4, 0.3, 0.2, 0.1];
     for (body, index) in [(None, 5), (Some("link3"), 2)] {
-        let mut args = vec!["fk", "models/puma560.toml", "--states", path.to_str().unwrap()];
+        let mut args = vec![
+            "fk",
+            "models/puma560.toml",
+            "--states",
+            path.to_str().unwrap(),
+        ];
         if let Some(b) = body {
             args.extend(["--body", b]);
         }
@@ -120,11 +173,23 @@ fn fk_prints_the_pose_of_the_chosen_body() {
         let out = stdout(&o);
         let mut lines = out.lines();
         assert_eq!(lines.next(), Some("x,y,z,qw,qx,qy,qz"));
-        let got: Vec<f64> = lines.next().unwrap().split(',').map(|c| c.parse().unwrap()).collect();
+        let got: Vec<f64> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(|c| c.parse().unwrap())
+            .collect();
         let want = puma560::body_poses(&q)[index].to_array();
         assert_eq!(got, want.map(|v| v + 0.0).to_vec());
     }
-    let o = kidym(&["fk", "models/puma560.toml", "--states", path.to_str().unwrap(), "--body", "link9"]);
+    let o = kidym(&[
+        "fk",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+        "--body",
+        "link9",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("no body `link9`"));
 }

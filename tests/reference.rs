@@ -11,7 +11,8 @@ use kidym::runtime::{Model as _, Pose};
 
 /// Compares inverse dynamics, energies, powers, poses and twists at `n` random states.
 fn agree(name: &str, text: &str, n: usize, seed: u64) {
-    let compiled = kidym::compiler::compile(name, text).unwrap_or_else(|d| panic!("{}", d.render()));
+    let compiled =
+        kidym::compiler::compile(name, text).unwrap_or_else(|d| panic!("{}", d.render()));
     let model = compiled.model.clone();
     let reference = Reference::new(&model);
     let interp = Interpreted::new(compiled);
@@ -24,16 +25,37 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
         interp.inverse_dynamics(t, &q, &qd, &qdd, &mut tau);
         let want = reference.inverse_dynamics(t, &q, &qd, &qdd);
         let e = rel_err(&tau, &want);
-        assert!(e < 1e-10, "{name}: inverse dynamics differ by {e:e}\n  ours {tau:?}\n  reference {want:?}\n  at q={q:?} qd={qd:?} qdd={qdd:?} t={t}");
+        assert!(
+            e < 1e-10,
+            "{name}: inverse dynamics differ by {e:e}\n  ours {tau:?}\n  reference {want:?}\n  at q={q:?} qd={qd:?} qdd={qdd:?} t={t}"
+        );
         worst = worst.max(e);
-        let rb = interp.call("rigid_body_dynamics", &[&q, &qd, &qdd]).unwrap();
+        let rb = interp
+            .call("rigid_body_dynamics", &[&q, &qd, &qdd])
+            .unwrap();
         let e = rel_err(&rb, &reference.rigid_body_dynamics(&q, &qd, &qdd));
         assert!(e < 1e-10, "{name}: rigid-body dynamics differ by {e:e}");
         let pairs = [
-            ("kinetic energy", interp.kinetic_energy(&q, &qd), reference.kinetic_energy(&q, &qd)),
-            ("potential energy", interp.potential_energy(&q), reference.potential_energy(&q)),
-            ("dissipated power", interp.dissipated_power(&q, &qd), reference.dissipated_power(&qd)),
-            ("external power", interp.external_power(t, &q, &qd), reference.external_power(t, &q, &qd)),
+            (
+                "kinetic energy",
+                interp.kinetic_energy(&q, &qd),
+                reference.kinetic_energy(&q, &qd),
+            ),
+            (
+                "potential energy",
+                interp.potential_energy(&q),
+                reference.potential_energy(&q),
+            ),
+            (
+                "dissipated power",
+                interp.dissipated_power(&q, &qd),
+                reference.dissipated_power(&qd),
+            ),
+            (
+                "external power",
+                interp.external_power(t, &q, &qd),
+                reference.external_power(t, &q, &qd),
+            ),
         ];
         for (what, a, b) in pairs {
             let e = (a - b).abs() / (1.0 + b.abs());
@@ -47,19 +69,34 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
             let p = Pose::from_array(<[f64; 7]>::try_from(&poses[7 * b..7 * b + 7]).unwrap());
             let r = p.rotation();
             let norm: f64 = p.orientation.iter().map(|x| x * x).sum();
-            assert!((norm - 1.0).abs() < 1e-12, "{name}: quaternion of body {b} not unit: {norm}");
+            assert!(
+                (norm - 1.0).abs() < 1e-12,
+                "{name}: quaternion of body {b} not unit: {norm}"
+            );
             for i in 0..3 {
-                assert!((p.position[i] - m.position[i]).abs() < 1e-12, "{name}: position of body {b}");
+                assert!(
+                    (p.position[i] - m.position[i]).abs() < 1e-12,
+                    "{name}: position of body {b}"
+                );
                 for j in 0..3 {
-                    assert!((r[i][j] - m.rotation[(i, j)]).abs() < 1e-12, "{name}: rotation of body {b}");
+                    assert!(
+                        (r[i][j] - m.rotation[(i, j)]).abs() < 1e-12,
+                        "{name}: rotation of body {b}"
+                    );
                 }
             }
             let tw = &twists[6 * b..6 * b + 6];
             let want = [m.velocity.as_slice(), m.omega.as_slice()].concat();
-            assert!(rel_err(tw, &want) < 1e-11, "{name}: twist of body {b}: {tw:?} vs {want:?}");
+            assert!(
+                rel_err(tw, &want) < 1e-11,
+                "{name}: twist of body {b}: {tw:?} vs {want:?}"
+            );
             let ac = &accels[6 * b..6 * b + 6];
             let want = [m.acceleration.as_slice(), m.alpha.as_slice()].concat();
-            assert!(rel_err(ac, &want) < 1e-10, "{name}: acceleration of body {b}: {ac:?} vs {want:?}");
+            assert!(
+                rel_err(ac, &want) < 1e-10,
+                "{name}: acceleration of body {b}: {ac:?} vs {want:?}"
+            );
         }
     }
     eprintln!("{name}: worst relative difference of inverse dynamics over {n} states: {worst:.2e}");
@@ -88,12 +125,21 @@ fn random_models_use_every_element_kind() {
     for seed in 0..60 {
         let c = kidym::compiler::compile("t", &random_tree_model(seed)).unwrap();
         let m = &c.model;
-        for (k, n) in [("spring", m.springs.len()), ("damper", m.dampers.len()), ("friction", m.frictions.len()), ("rotor", m.rotors.len()), ("force", m.forces.len())] {
+        for (k, n) in [
+            ("spring", m.springs.len()),
+            ("damper", m.dampers.len()),
+            ("friction", m.frictions.len()),
+            ("rotor", m.rotors.len()),
+            ("force", m.forces.len()),
+        ] {
             if n > 0 {
                 kinds.insert(k);
             }
         }
-        prismatic |= m.coordinates.iter().any(|c| c.kind == kidym::compiler::model::JointKind::Prismatic);
+        prismatic |= m
+            .coordinates
+            .iter()
+            .any(|c| c.kind == kidym::compiler::model::JointKind::Prismatic);
     }
     assert_eq!(kinds.len(), 5, "{kinds:?}");
     assert!(prismatic);

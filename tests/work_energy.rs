@@ -16,8 +16,23 @@ struct Motion {
 
 impl Motion {
     fn random(rng: &mut Rng, dof: usize) -> Self {
-        let terms = (0..dof).map(|_| (0..3).map(|_| (rng.range(-0.6, 0.6), rng.range(0.3, 3.0), rng.range(0.0, 6.0))).collect()).collect();
-        Motion { terms, offset: rng.vec(dof, -1.0, 1.0) }
+        let terms = (0..dof)
+            .map(|_| {
+                (0..3)
+                    .map(|_| {
+                        (
+                            rng.range(-0.6, 0.6),
+                            rng.range(0.3, 3.0),
+                            rng.range(0.0, 6.0),
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        Motion {
+            terms,
+            offset: rng.vec(dof, -1.0, 1.0),
+        }
     }
 
     fn state(&self, t: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
@@ -72,7 +87,9 @@ fn balance(model: &dyn Model, motion: &Motion, duration: f64) -> f64 {
     }
     let (q0, qd0, _) = motion.state(0.0);
     let (q1, qd1, _) = motion.state(duration);
-    let de = model.kinetic_energy(&q1, &qd1) - model.kinetic_energy(&q0, &qd0) + model.potential_energy(&q1) - model.potential_energy(&q0);
+    let de = model.kinetic_energy(&q1, &qd1) - model.kinetic_energy(&q0, &qd0)
+        + model.potential_energy(&q1)
+        - model.potential_energy(&q0);
     (net - de).abs() / scale.max(de.abs())
 }
 
@@ -80,7 +97,8 @@ fn balance(model: &dyn Model, motion: &Motion, duration: f64) -> f64 {
 fn shipped_models_balance_work_and_energy() {
     let mut rng = Rng::new(11);
     for file in ["models/puma560.toml", "models/welder.toml"] {
-        let m = Interpreted::new(kidym::compiler::compile_file(std::path::Path::new(file)).unwrap());
+        let m =
+            Interpreted::new(kidym::compiler::compile_file(std::path::Path::new(file)).unwrap());
         for _ in 0..3 {
             let motion = Motion::random(&mut rng, m.dof());
             let r = balance(&m, &motion, 4.0);
@@ -94,7 +112,8 @@ fn shipped_models_balance_work_and_energy() {
 fn random_tree_models_with_every_element_balance_work_and_energy() {
     let mut rng = Rng::new(12);
     for seed in 100..120 {
-        let m = Interpreted::new(kidym::compiler::compile("tree", &random_tree_model(seed)).unwrap());
+        let m =
+            Interpreted::new(kidym::compiler::compile("tree", &random_tree_model(seed)).unwrap());
         let motion = Motion::random(&mut rng, m.dof());
         let r = balance(&m, &motion, 3.0);
         assert!(r < 1e-8, "tree {seed}: work–energy residual {r:e}");

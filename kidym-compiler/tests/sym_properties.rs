@@ -25,7 +25,15 @@ fn expr() -> impl Strategy<Value = E> {
     let leaf = prop_oneof![
         Just(E::X),
         Just(E::Y),
-        prop_oneof![Just(0.0), Just(1.0), Just(-1.0), Just(2.0), Just(std::f64::consts::FRAC_PI_2), -3.0..3.0f64].prop_map(E::C),
+        prop_oneof![
+            Just(0.0),
+            Just(1.0),
+            Just(-1.0),
+            Just(2.0),
+            Just(std::f64::consts::FRAC_PI_2),
+            -3.0..3.0f64
+        ]
+        .prop_map(E::C),
     ];
     leaf.prop_recursive(6, 64, 2, |inner| {
         prop_oneof![

@@ -51,7 +51,12 @@ impl Rng {
 
 /// A random state: (t, q, q̇, q̈).
 pub fn random_state(rng: &mut Rng, dof: usize) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
-    (rng.range(0.0, 5.0), rng.vec(dof, -PI, PI), rng.vec(dof, -2.0, 2.0), rng.vec(dof, -3.0, 3.0))
+    (
+        rng.range(0.0, 5.0),
+        rng.vec(dof, -PI, PI),
+        rng.vec(dof, -2.0, 2.0),
+        rng.vec(dof, -3.0, 3.0),
+    )
 }
 
 /// A random central inertia tensor of a rigid body: principal moments satisfying the
@@ -59,13 +64,37 @@ pub fn random_state(rng: &mut Rng, dof: usize) -> (f64, Vec<f64>, Vec<f64>, Vec<
 /// `[Jxx, Jyy, Jzz, Jxy, Jyz, Jxz]`.
 pub fn random_inertia(rng: &mut Rng) -> [f64; 6] {
     // Moments of a random box: always a rigid body's.
-    let (a, b, c) = (rng.range(0.05, 0.5), rng.range(0.05, 0.5), rng.range(0.05, 0.5));
+    let (a, b, c) = (
+        rng.range(0.05, 0.5),
+        rng.range(0.05, 0.5),
+        rng.range(0.05, 0.5),
+    );
     let m = rng.range(0.5, 3.0);
-    let d = [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0];
-    let axis = nalgebra::Vector3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0) + 1e-3);
-    let r = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), rng.range(0.0, PI));
-    let j = r.matrix() * nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(d)) * r.matrix().transpose();
-    [j[(0, 0)], j[(1, 1)], j[(2, 2)], j[(0, 1)], j[(1, 2)], j[(0, 2)]]
+    let d = [
+        m * (b * b + c * c) / 12.0,
+        m * (a * a + c * c) / 12.0,
+        m * (a * a + b * b) / 12.0,
+    ];
+    let axis = nalgebra::Vector3::new(
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0) + 1e-3,
+    );
+    let r = nalgebra::Rotation3::from_axis_angle(
+        &nalgebra::Unit::new_normalize(axis),
+        rng.range(0.0, PI),
+    );
+    let j = r.matrix()
+        * nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::from(d))
+        * r.matrix().transpose();
+    [
+        j[(0, 0)],
+        j[(1, 1)],
+        j[(2, 2)],
+        j[(0, 1)],
+        j[(1, 2)],
+        j[(0, 2)],
+    ]
 }
 
 fn num(x: f64) -> String {
@@ -82,7 +111,11 @@ pub fn random_tree_model(seed: u64) -> String {
     let mut body_names: Vec<String> = Vec::new();
     for b in 0..nbodies {
         let name = format!("b{b}");
-        let parent = if b == 0 || rng.chance(0.3) { "base".to_string() } else { body_names[rng.below(b)].clone() };
+        let parent = if b == 0 || rng.chance(0.3) {
+            "base".to_string()
+        } else {
+            body_names[rng.below(b)].clone()
+        };
         // 0, 1 or 2 joints in this body's frame.
         let njoints = match rng.below(10) {
             0 => 0,
@@ -100,7 +133,11 @@ pub fn random_tree_model(seed: u64) -> String {
                 0 => q.clone(),
                 1 => format!("-{q}"),
                 2 => format!("{q} - pi/2"),
-                _ => format!("{} * {q} + {}", num(rng.range(0.5, 2.0)), num(rng.range(-1.0, 1.0))),
+                _ => format!(
+                    "{} * {q} + {}",
+                    num(rng.range(0.5, 2.0)),
+                    num(rng.range(-1.0, 1.0))
+                ),
             };
             let step = match rng.below(9) {
                 0 => format!("tx({arg})"),
@@ -122,7 +159,11 @@ pub fn random_tree_model(seed: u64) -> String {
             coords.push(q);
             steps.push(constant_step(&mut rng));
         }
-        let mass = if rng.chance(0.15) { 0.0 } else { rng.range(0.2, 4.0) };
+        let mass = if rng.chance(0.15) {
+            0.0
+        } else {
+            rng.range(0.2, 4.0)
+        };
         let c = rng.vec(3, -0.3, 0.3);
         let j = random_inertia(&mut rng);
         let _ = writeln!(
@@ -140,20 +181,41 @@ pub fn random_tree_model(seed: u64) -> String {
     // At least one coordinate: add a slider to the last body if there is none.
     if coords.is_empty() {
         coords.push("q1".into());
-        let _ = writeln!(bodies, "[[body]]\nname = \"slider\"\nparent = \"base\"\nframe = \"tx(q1)\"\nmass = 1.0\n");
+        let _ = writeln!(
+            bodies,
+            "[[body]]\nname = \"slider\"\nparent = \"base\"\nframe = \"tx(q1)\"\nmass = 1.0\n"
+        );
         body_names.push("slider".into());
     }
     let mut elements = String::new();
     for (i, q) in coords.iter().enumerate() {
-        let _ = writeln!(elements, "[[element]]\nkind = \"drive\"\nname = \"D{}\"\ncoordinate = \"{q}\"\n", i + 1);
+        let _ = writeln!(
+            elements,
+            "[[element]]\nkind = \"drive\"\nname = \"D{}\"\ncoordinate = \"{q}\"\n",
+            i + 1
+        );
         if rng.chance(0.5) {
-            let _ = writeln!(elements, "[[element]]\nkind = \"spring\"\ncoordinate = \"{q}\"\nstiffness = {}\nrest = {}\n", num(rng.range(0.5, 20.0)), num(rng.range(-0.5, 0.5)));
+            let _ = writeln!(
+                elements,
+                "[[element]]\nkind = \"spring\"\ncoordinate = \"{q}\"\nstiffness = {}\nrest = {}\n",
+                num(rng.range(0.5, 20.0)),
+                num(rng.range(-0.5, 0.5))
+            );
         }
         if rng.chance(0.5) {
-            let _ = writeln!(elements, "[[element]]\nkind = \"damper\"\ncoordinate = \"{q}\"\ncoefficient = {}\n", num(rng.range(0.01, 2.0)));
+            let _ = writeln!(
+                elements,
+                "[[element]]\nkind = \"damper\"\ncoordinate = \"{q}\"\ncoefficient = {}\n",
+                num(rng.range(0.01, 2.0))
+            );
         }
         if rng.chance(0.4) {
-            let _ = writeln!(elements, "[[element]]\nkind = \"friction\"\ncoordinate = \"{q}\"\npositive = {}\nnegative = {}\n", num(rng.range(0.0, 1.0)), num(rng.range(0.0, 1.0)));
+            let _ = writeln!(
+                elements,
+                "[[element]]\nkind = \"friction\"\ncoordinate = \"{q}\"\npositive = {}\nnegative = {}\n",
+                num(rng.range(0.0, 1.0)),
+                num(rng.range(0.0, 1.0))
+            );
         }
         if rng.chance(0.5) {
             let _ = writeln!(
@@ -206,11 +268,23 @@ fn constant_step(rng: &mut Rng) -> String {
         5 => "rz(-pi/2)".into(),
         6 => {
             let a = rng.vec(3, -1.0, 1.0);
-            format!("ra({}, {}, {}, {})", num(a[0]), num(a[1]), num(a[2]), num(rng.range(-PI, PI)))
+            format!(
+                "ra({}, {}, {}, {})",
+                num(a[0]),
+                num(a[1]),
+                num(a[2]),
+                num(rng.range(-PI, PI))
+            )
         }
         _ => {
             let a = rng.vec(3, -1.0, 1.0);
-            format!("ta({}, {}, {}, {})", num(a[0]), num(a[1]), num(a[2]), num(rng.range(-0.4, 0.4)))
+            format!(
+                "ta({}, {}, {}, {})",
+                num(a[0]),
+                num(a[1]),
+                num(a[2]),
+                num(rng.range(-0.4, 0.4))
+            )
         }
     }
 }
@@ -218,5 +292,8 @@ fn constant_step(rng: &mut Rng) -> String {
 /// Largest |a − b| over the slices, relative to `1 + max |b|`.
 pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     let scale = 1.0 + b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    a.iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
 }

@@ -11,7 +11,6 @@ mod module;
 pub use function::function;
 pub use module::module;
 
-
 /// Formats generated tokens as Rust source (prettyplease).
 pub fn pretty(tokens: &TokenStream) -> Result<String, String> {
     let file: syn::File =

@@ -1,8 +1,8 @@
 //! The generated module of a model.
 
+use super::function::float;
 use super::function::function;
 use crate::compile::Compiled;
-use super::function::float;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 

@@ -260,7 +260,8 @@ impl Iso {
 
     /// `self ∘ other` (apply `other` first, in `self`'s child frame).
     pub fn then(&self, other: &Iso) -> Iso {
-        let r = [0, 1, 2].map(|i| [0, 1, 2].map(|j| (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum()));
+        let r = [0, 1, 2]
+            .map(|i| [0, 1, 2].map(|j| (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum()));
         let p = self.apply(other.p);
         let [aw, ax, ay, az] = self.q;
         let [bw, bx, by, bz] = other.q;

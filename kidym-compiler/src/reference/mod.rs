@@ -85,7 +85,13 @@ impl<'m> Reference<'m> {
                 let (val, rate, acc) = match step.value.coordinate {
                     Some(c) => {
                         let k = step.value.scale;
-                        joints[c] = Some(JointAt { body: b, axis: w, origin: s.position, scale: k, revolute: step.motion == StepKind::Rotate });
+                        joints[c] = Some(JointAt {
+                            body: b,
+                            axis: w,
+                            origin: s.position,
+                            scale: k,
+                            revolute: step.motion == StepKind::Rotate,
+                        });
                         (k * q[c] + step.value.offset, k * qd[c], k * qdd[c])
                     }
                     None => (step.value.offset, 0.0, 0.0),
@@ -96,7 +102,10 @@ impl<'m> Reference<'m> {
                         let (om, al) = (s.omega, s.alpha);
                         s.position += r;
                         s.velocity += om.cross(&r) + w * rate;
-                        s.acceleration += al.cross(&r) + om.cross(&om.cross(&r)) + 2.0 * om.cross(&(w * rate)) + w * acc;
+                        s.acceleration += al.cross(&r)
+                            + om.cross(&om.cross(&r))
+                            + 2.0 * om.cross(&(w * rate))
+                            + w * acc;
                     }
                     StepKind::Rotate => {
                         let rot = Rotation3::from_axis_angle(&Unit::new_normalize(u), val);
@@ -114,7 +123,11 @@ impl<'m> Reference<'m> {
     /// Poses of all body frames at `q`: orientation matrices and origins.
     pub fn body_poses(&self, q: &[f64]) -> Vec<(Matrix3<f64>, Vector3<f64>)> {
         let z = vec![0.0; q.len()];
-        self.walk(q, &z, &z).0.iter().map(|m| (m.rotation, m.position)).collect()
+        self.walk(q, &z, &z)
+            .0
+            .iter()
+            .map(|m| (m.rotation, m.position))
+            .collect()
     }
 
     /// Full motion of all body frames at `(q, q̇, q̈)`.
@@ -129,13 +142,20 @@ impl<'m> Reference<'m> {
             .iter()
             .map(|f| {
                 let s = &bodies[f.body];
-                let comp = |e: &[crate::model::Expr; 3]| Vector3::new(e[0].eval(q, t), e[1].eval(q, t), e[2].eval(q, t));
+                let comp = |e: &[crate::model::Expr; 3]| {
+                    Vector3::new(e[0].eval(q, t), e[1].eval(q, t), e[2].eval(q, t))
+                };
                 let (mut force, mut moment) = (comp(&f.force), comp(&f.moment));
                 if f.frame == ForceFrame::Body {
                     force = s.rotation * force;
                     moment = s.rotation * moment;
                 }
-                (f.body, s.position + s.rotation * Vector3::from(f.at), force, moment)
+                (
+                    f.body,
+                    s.position + s.rotation * Vector3::from(f.at),
+                    force,
+                    moment,
+                )
             })
             .collect()
     }
@@ -154,7 +174,14 @@ impl<'m> Reference<'m> {
         self.rigid_body(0.0, q, qd, qdd, false)
     }
 
-    fn rigid_body(&self, t: f64, q: &[f64], qd: &[f64], qdd: &[f64], with_forces: bool) -> Vec<f64> {
+    fn rigid_body(
+        &self,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        with_forces: bool,
+    ) -> Vec<f64> {
         let (bodies, joints) = self.walk(q, qd, qdd);
         let g = Vector3::from(self.model.gravity);
         // The wrench each body needs (force, moment about the absolute origin).
@@ -164,7 +191,9 @@ impl<'m> Reference<'m> {
             let rc = s.rotation * Vector3::from(body.center);
             let c = s.position + rc;
             let ac = s.acceleration + s.alpha.cross(&rc) + s.omega.cross(&s.omega.cross(&rc));
-            let inertia = s.rotation * Matrix3::from_row_slice(&body.inertia.concat()) * s.rotation.transpose();
+            let inertia = s.rotation
+                * Matrix3::from_row_slice(&body.inertia.concat())
+                * s.rotation.transpose();
             let f = body.mass * (ac - g);
             let n = inertia * s.alpha + s.omega.cross(&(inertia * s.omega));
             wrench.push((f, n + c.cross(&f)));
@@ -220,7 +249,9 @@ impl<'m> Reference<'m> {
         }
         for r in m.rotors.iter().filter(|r| r.coordinate == i) {
             let g = r.ratio;
-            v += g * g * r.inertia * qdd + g * g * r.viscous * qd + g.abs() * coulomb(qd, r.coulomb_positive, r.coulomb_negative);
+            v += g * g * r.inertia * qdd
+                + g * g * r.viscous * qd
+                + g.abs() * coulomb(qd, r.coulomb_positive, r.coulomb_negative);
         }
         v
     }
@@ -234,7 +265,9 @@ impl<'m> Reference<'m> {
             let s = &bodies[b];
             let rc = s.rotation * Vector3::from(body.center);
             let vc = s.velocity + s.omega.cross(&rc);
-            let inertia = s.rotation * Matrix3::from_row_slice(&body.inertia.concat()) * s.rotation.transpose();
+            let inertia = s.rotation
+                * Matrix3::from_row_slice(&body.inertia.concat())
+                * s.rotation.transpose();
             e += 0.5 * body.mass * vc.norm_squared() + 0.5 * s.omega.dot(&(inertia * s.omega));
         }
         for r in &self.model.rotors {
@@ -268,12 +301,22 @@ impl<'m> Reference<'m> {
         }
         for f in &m.frictions {
             let v = qd[f.coordinate];
-            p += if v > 0.0 { f.positive * v } else { -f.negative * v };
+            p += if v > 0.0 {
+                f.positive * v
+            } else {
+                -f.negative * v
+            };
         }
         for r in &m.rotors {
             let v = qd[r.coordinate];
             let g = r.ratio;
-            p += g * g * r.viscous * v * v + g.abs() * if v > 0.0 { r.coulomb_positive * v } else { -r.coulomb_negative * v };
+            p += g * g * r.viscous * v * v
+                + g.abs()
+                    * if v > 0.0 {
+                        r.coulomb_positive * v
+                    } else {
+                        -r.coulomb_negative * v
+                    };
         }
         p
     }

@@ -14,7 +14,12 @@ pub fn check(path: &Path) -> Result<String, Failure> {
     let _ = writeln!(out, "model `{}`", m.name);
     let _ = writeln!(out, "  coordinates  {} ({})", m.dof(), names.join(", "));
     let bodies: Vec<&str> = m.bodies.iter().map(|b| b.name.as_str()).collect();
-    let _ = writeln!(out, "  bodies       {} ({})", m.bodies.len(), bodies.join(", "));
+    let _ = writeln!(
+        out,
+        "  bodies       {} ({})",
+        m.bodies.len(),
+        bodies.join(", ")
+    );
     let counts = [
         ("drive", m.drives.len()),
         ("spring", m.springs.len()),
@@ -24,11 +29,24 @@ pub fn check(path: &Path) -> Result<String, Failure> {
         ("force", m.forces.len()),
     ];
     let total: usize = counts.iter().map(|c| c.1).sum();
-    let parts: Vec<String> = counts.iter().filter(|c| c.1 > 0).map(|(k, n)| format!("{n} {k}{}", if *n == 1 { "" } else { "s" })).collect();
+    let parts: Vec<String> = counts
+        .iter()
+        .filter(|c| c.1 > 0)
+        .map(|(k, n)| format!("{n} {k}{}", if *n == 1 { "" } else { "s" }))
+        .collect();
     let _ = writeln!(out, "  elements     {total} ({})", parts.join(", "));
     let points: Vec<&str> = m.points.iter().map(|p| p.name.as_str()).collect();
-    let _ = writeln!(out, "  points       {} ({})", points.len(), points.join(", "));
-    let _ = writeln!(out, "  gravity      [{}, {}, {}] m/s²", m.gravity[0], m.gravity[1], m.gravity[2]);
+    let _ = writeln!(
+        out,
+        "  points       {} ({})",
+        points.len(),
+        points.join(", ")
+    );
+    let _ = writeln!(
+        out,
+        "  gravity      [{}, {}, {}] m/s²",
+        m.gravity[0], m.gravity[1], m.gravity[2]
+    );
     let _ = writeln!(out, "generated functions (operations per call):");
     let width = c.functions.iter().map(|f| f.name.len()).max().unwrap_or(0);
     for f in &c.functions {

@@ -59,7 +59,11 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { model } => check::check(&model),
         Command::Expand { model } => expand(&model),
-        Command::Fk { model, states, body } => states::fk(&model, &states, body.as_deref()),
+        Command::Fk {
+            model,
+            states,
+            body,
+        } => states::fk(&model, &states, body.as_deref()),
         Command::Dynamics { model, states } => states::dynamics(&model, &states),
     };
     match result {

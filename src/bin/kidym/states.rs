@@ -17,7 +17,10 @@ fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
         .trim(csv::Trim::All)
         .from_path(path)
         .map_err(|e| Failure(format!("error: cannot read states file `{file}`: {e}")))?;
-    let header = reader.headers().map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?.clone();
+    let header = reader
+        .headers()
+        .map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?
+        .clone();
     let mut index = Vec::new();
     let mut missing = Vec::new();
     for c in columns {
@@ -31,7 +34,11 @@ fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
         return Err(Failure(format!(
             "error: `{file}` lacks the column{} {}\n  = note: its header is: {}\n  = help: give one column per coordinate named after it, and <name>_v, <name>_a for rates and accelerations",
             if missing.len() == 1 { "" } else { "s" },
-            missing.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", "),
+            missing
+                .iter()
+                .map(|m| format!("`{m}`"))
+                .collect::<Vec<_>>()
+                .join(", "),
             have.join(",")
         )));
     }
@@ -57,7 +64,11 @@ fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
 }
 
 fn names(c: &Compiled, suffix: &str) -> Vec<String> {
-    c.model.coordinates.iter().map(|q| format!("{}{suffix}", q.name)).collect()
+    c.model
+        .coordinates
+        .iter()
+        .map(|q| format!("{}{suffix}", q.name))
+        .collect()
 }
 
 /// Shortest text that reads back as the same f64.
@@ -70,7 +81,9 @@ fn finite(values: &[f64], line: usize) -> Result<(), Failure> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(Failure(format!("error: the state on line {line} gives a non-finite result: {values:?}")))
+        Err(Failure(format!(
+            "error: the state on line {line} gives a non-finite result: {values:?}"
+        )))
     }
 }
 
@@ -81,7 +94,11 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
         None => c.tool,
         Some(name) => c.model.body_index(name).ok_or_else(|| {
             let known: Vec<&str> = c.model.bodies.iter().map(|b| b.name.as_str()).collect();
-            Failure(format!("error: model `{}` has no body `{name}`\n  = help: the bodies are: {}", c.model.name, known.join(", ")))
+            Failure(format!(
+                "error: model `{}` has no body `{name}`\n  = help: the bodies are: {}",
+                c.model.name,
+                known.join(", ")
+            ))
         })?,
     };
     let s = read_states(states, &names(&c, ""))?;
@@ -91,7 +108,13 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
         let all = interp.call("body_poses", &[q]).unwrap_or_default();
         let pose = &all[7 * b..7 * b + 7];
         finite(pose, r + 2)?;
-        out.push_str(&pose.iter().map(|&v| number(v)).collect::<Vec<_>>().join(","));
+        out.push_str(
+            &pose
+                .iter()
+                .map(|&v| number(v))
+                .collect::<Vec<_>>()
+                .join(","),
+        );
         out.push('\n');
     }
     Ok(out)
@@ -101,11 +124,19 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
 pub fn dynamics(model: &Path, states: &Path) -> Result<String, Failure> {
     let c = load(model)?;
     let dof = c.model.dof();
-    let f = c.function("inverse_dynamics").ok_or_else(|| Failure("error: no inverse dynamics".into()))?;
+    let f = c
+        .function("inverse_dynamics")
+        .ok_or_else(|| Failure("error: no inverse dynamics".into()))?;
     let t_index = f.args.iter().position(|a| *a == ArgGroup::Time);
     let uses_time = f.program.instrs.iter().any(|i| {
-        [i.a, i.b].iter().any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0))
-    }) || f.program.outputs.iter().any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0));
+        [i.a, i.b]
+            .iter()
+            .any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0))
+    }) || f
+        .program
+        .outputs
+        .iter()
+        .any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0));
     let mut columns = names(&c, "");
     columns.extend(names(&c, "_v"));
     columns.extend(names(&c, "_a"));
@@ -119,7 +150,14 @@ pub fn dynamics(model: &Path, states: &Path) -> Result<String, Failure> {
     let mut tau = vec![0.0; dof];
     for (r, row) in s.rows.iter().enumerate() {
         let t = if uses_time { row[3 * dof] } else { 0.0 };
-        kidym::runtime::Model::inverse_dynamics(&interp, t, &row[..dof], &row[dof..2 * dof], &row[2 * dof..3 * dof], &mut tau);
+        kidym::runtime::Model::inverse_dynamics(
+            &interp,
+            t,
+            &row[..dof],
+            &row[dof..2 * dof],
+            &row[2 * dof..3 * dof],
+            &mut tau,
+        );
         finite(&tau, r + 2)?;
         out.push_str(&tau.iter().map(|&v| number(v)).collect::<Vec<_>>().join(","));
         out.push('\n');

@@ -1,0 +1,121 @@
+//! Size of the generated dynamics: the operation count grows linearly with the number of
+//! bodies (shown on generated serial chains of 6, 12, 24 and 48 revolute bodies), and the
+//! PUMA 560's rigid-body inverse dynamics stays within 600 arithmetic operations.
+
+use std::fmt::Write as _;
+
+/// Joint axes of an industrial arm (the welder's z, y, y, x, y, x), cycled along the chain.
+const AXES: [char; 6] = ['z', 'y', 'y', 'x', 'y', 'x'];
+
+/// The text of a model file: a serial chain of `n` revolute bodies, each with a link offset,
+/// a mass, a centre of mass off the joint axis and a rigid body's principal moments; every
+/// coordinate with a drive, a rotor (with motor friction) and a damper.
+fn serial_chain(n: usize) -> String {
+    let coords: Vec<String> = (1..=n).map(|i| format!("\"q{i}\"")).collect();
+    let mut s = format!(
+        "[model]\nname = \"chain{n}\"\ncoordinates = [{}]\ngravity = [0.0, 0.0, -9.81]\n\n",
+        coords.join(", ")
+    );
+    for i in 0..n {
+        let k = i as f64;
+        let axis = AXES[i % AXES.len()];
+        // Link offsets in two directions, so that no product of the frame is trivially zero.
+        let frame = if i == 0 {
+            format!("tz(0.45) r{axis}(q1)")
+        } else {
+            let (a, b) = (0.30 + 0.01 * (k % 5.0), 0.02 + 0.005 * (k % 3.0));
+            format!("tx({a}) tz({b}) r{axis}(q{})", i + 1)
+        };
+        let parent = if i == 0 {
+            "base".to_string()
+        } else {
+            format!("b{i}")
+        };
+        let mass = 1.0 + 0.25 * (k % 4.0);
+        // Principal moments: 0.02 + 0.03 > 0.04 and so on, a rigid body's.
+        let j = [0.02 + 0.001 * k, 0.03, 0.04 - 0.0005 * (k % 7.0)];
+        let _ = writeln!(
+            s,
+            "[[body]]\nname = \"b{}\"\nparent = \"{parent}\"\nframe = \"{frame}\"\nmass = {mass}\n\
+             center = [0.12, 0.01, -0.02]\ninertia = [{}, {}, {}]\n",
+            i + 1,
+            j[0],
+            j[1],
+            j[2]
+        );
+    }
+    for i in 1..=n {
+        let _ = writeln!(
+            s,
+            "[[element]]\nkind = \"drive\"\nname = \"M{i}\"\ncoordinate = \"q{i}\"\n\n\
+             [[element]]\nkind = \"rotor\"\ndrive = \"M{i}\"\ninertia = 2e-4\nratio = 60.0\n\
+             viscous = 1e-3\ncoulomb = [0.1, 0.12]\n\n\
+             [[element]]\nkind = \"damper\"\ncoordinate = \"q{i}\"\ncoefficient = 0.5\n"
+        );
+    }
+    s
+}
+
+/// Arithmetic operation counts of (rigid_body_dynamics, inverse_dynamics).
+fn counts(name: &str, text: &str) -> (usize, usize) {
+    let c = kidym::compiler::compile(name, text).unwrap_or_else(|d| panic!("{}", d.render()));
+    let op = |f: &str| c.function(f).unwrap().op_count();
+    let (rb, id) = (op("rigid_body_dynamics"), op("inverse_dynamics"));
+    eprintln!("{name}: rigid_body_dynamics {rb}; inverse_dynamics {id}");
+    (rb.arithmetic(), id.arithmetic())
+}
+
+#[test]
+fn operation_count_grows_linearly_with_the_bodies() {
+    let sizes = [6, 12, 24, 48];
+    let ops: Vec<(usize, usize)> = sizes
+        .iter()
+        .map(|&n| counts(&format!("chain{n}.toml"), &serial_chain(n)))
+        .collect();
+    let mut table = String::from(
+        "bodies | rigid_body_dynamics | per body | inverse_dynamics | per body\n\
+         -------|---------------------|----------|------------------|---------\n",
+    );
+    for (&n, &(rb, id)) in sizes.iter().zip(&ops) {
+        let _ = writeln!(
+            table,
+            "{n:>6} | {rb:>19} | {:>8.1} | {id:>16} | {:>8.1}",
+            rb as f64 / n as f64,
+            id as f64 / n as f64
+        );
+    }
+    eprintln!("{table}");
+    for (what, pick) in [("rigid_body_dynamics", 0), ("inverse_dynamics", 1)] {
+        let o: Vec<f64> = ops
+            .iter()
+            .map(|&(rb, id)| if pick == 0 { rb } else { id } as f64)
+            .collect();
+        // Increments per added body: 12 → 24 and 24 → 48.
+        let inc1 = (o[2] - o[1]) / 12.0;
+        let inc2 = (o[3] - o[2]) / 24.0;
+        assert!(
+            (inc1 - inc2).abs() <= 0.1 * inc1.max(inc2),
+            "{what}: per-body increments {inc1:.1} (12→24) and {inc2:.1} (24→48) differ by more than 10%\n{table}"
+        );
+        let (per12, per48) = (o[1] / 12.0, o[3] / 48.0);
+        assert!(
+            per48 <= 1.5 * per12 && per12 <= 1.5 * per48,
+            "{what}: {per48:.1} operations per body at 48 bodies, {per12:.1} at 12\n{table}"
+        );
+        eprintln!("{what}: {inc1:.1} operations per added body (12→24), {inc2:.1} (24→48)");
+    }
+}
+
+#[test]
+fn puma560_rigid_body_dynamics_within_600_operations() {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
+    )
+    .unwrap();
+    let (rb, id) = counts("puma560.toml", &text);
+    eprintln!("puma560: {rb} arithmetic operations (rigid body), {id} (with rotors and friction)");
+    assert!(
+        rb <= 600,
+        "the PUMA 560's rigid-body dynamics has {rb} arithmetic operations, more than 600"
+    );
+}
