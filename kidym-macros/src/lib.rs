@@ -4,6 +4,11 @@
 //! compiles it and expands to the generated module — or, if the model has problems, to a
 //! `compile_error!` carrying the same rendered message the `kidym` CLI prints (file, line,
 //! column, the quoted line with a caret, and what would be right). It never panics.
+//!
+//! If the environment variable `KIDYM_MANIFEST_DIR` is set, paths are relative to it
+//! instead. This is for tests that compile code in a generated crate, such as trybuild's,
+//! whose own manifest directory lies under `target/`: the test sets it to its real
+//! `CARGO_MANIFEST_DIR` (the approach trybuild's author recommends, dtolnay/trybuild#202).
 
 use proc_macro::TokenStream;
 use quote::quote;
@@ -19,15 +24,17 @@ use syn::{LitStr, parse_macro_input};
 pub fn model(input: TokenStream) -> TokenStream {
     let lit = parse_macro_input!(input as LitStr);
     let rel = lit.value();
-    let path = match std::env::var("CARGO_MANIFEST_DIR") {
-        Ok(dir) => std::path::Path::new(&dir).join(&rel),
-        Err(_) => std::path::PathBuf::from(&rel),
+    let base =
+        std::env::var_os("KIDYM_MANIFEST_DIR").or_else(|| std::env::var_os("CARGO_MANIFEST_DIR"));
+    let path = match base {
+        Some(dir) => std::path::Path::new(&dir).join(&rel),
+        None => std::path::PathBuf::from(&rel),
     };
     let text = match std::fs::read_to_string(&path) {
         Ok(t) => t,
         Err(e) => {
             let msg = format!(
-                "error: cannot read model file `{rel}` ({}): {e}\n  = help: the path is relative to the crate's manifest directory",
+                "cannot read model file `{rel}` ({}): {e}\n  = help: the path is relative to the crate's manifest directory (the directory of its Cargo.toml)",
                 path.display()
             );
             return error(&lit, &msg);
@@ -43,7 +50,9 @@ pub fn model(input: TokenStream) -> TokenStream {
     }
 }
 
+/// A `compile_error!` at the macro's argument; rustc adds its own `error: ` in front.
 fn error(lit: &LitStr, message: &str) -> TokenStream {
+    let message = message.strip_prefix("error: ").unwrap_or(message);
     syn::Error::new(lit.span(), message)
         .to_compile_error()
         .into()

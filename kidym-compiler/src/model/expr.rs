@@ -261,7 +261,9 @@ impl<'a> Parser<'a> {
         if self.depth >= MAX_DEPTH {
             return Err(SyntaxError {
                 help: Some("split the expression into parameters".into()),
-                ..self.error_here(&format!("expression nested more than {MAX_DEPTH} levels deep"))
+                ..self.error_here(&format!(
+                    "expression nested more than {MAX_DEPTH} levels deep"
+                ))
             });
         }
         self.depth += 1;
@@ -376,10 +378,25 @@ impl<'a> Parser<'a> {
     fn call(&mut self, name: String, name_span: Span) -> Result<Expr, SyntaxError> {
         let Some(f) = Function::by_name(&name) else {
             let known: Vec<&str> = Function::ALL.iter().map(|(n, _)| *n).collect();
+            let list = known.join(", ");
+            // MATLAB's sind, cosd, tand, ...: degrees go through deg().
+            let degrees = name
+                .strip_suffix('d')
+                .filter(|f| ["sin", "cos", "tan"].contains(f));
+            let help = match (
+                degrees,
+                super::source::closest(&name, known.iter().copied()),
+            ) {
+                (Some(f), _) => {
+                    format!("angles are in radians: write {f}(deg(x)) for x in degrees")
+                }
+                (None, Some(c)) => format!("did you mean `{c}`? the functions are: {list}"),
+                (None, None) => format!("the functions are: {list}"),
+            };
             return Err(SyntaxError {
                 message: format!("unknown function `{name}`"),
                 span: name_span,
-                help: Some(format!("the functions are: {}", known.join(", "))),
+                help: Some(help),
             });
         };
         self.expect('(', "`(`")?;

@@ -180,7 +180,7 @@ pub enum RawCoulomb {
     /// Both directions alike.
     One(RawNum),
     /// `[positive rate, negative rate]` (a list; its length is checked in validation).
-    Pair(Vec<RawNum>),
+    Pair(Vec<Num>),
 }
 
 impl<'de> Deserialize<'de> for RawCoulomb {
@@ -205,7 +205,7 @@ impl<'de> Deserialize<'de> for RawCoulomb {
             }
             fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<RawCoulomb, A::Error> {
                 let mut out = Vec::new();
-                while let Some(x) = seq.next_element::<RawNum>()? {
+                while let Some(x) = seq.next_element::<Num>()? {
                     out.push(x);
                 }
                 Ok(RawCoulomb::Pair(out))

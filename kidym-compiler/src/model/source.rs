@@ -16,12 +16,8 @@ pub fn content_offset(source: &str, s: &Spanned<String>) -> Option<usize> {
                 return Some(span.start + quote.len());
             }
             // A multi-line string drops one newline right after the opening quotes.
-            if quote.len() == 3 {
-                if let Some(rest) = inner.strip_prefix('\n') {
-                    if rest == s.get_ref() {
-                        return Some(span.start + 4);
-                    }
-                }
+            if quote.len() == 3 && inner.strip_prefix('\n') == Some(s.get_ref().as_str()) {
+                return Some(span.start + 4);
             }
         }
     }
@@ -41,8 +37,7 @@ pub fn syntax_diagnostic(e: SyntaxError, offset: Option<usize>, whole: &Span) ->
     let d = Diagnostic::new(
         format!("syntax error in expression: {}", e.message),
         file_span(offset, whole, &e.span),
-    )
-    .label(e.message.clone());
+    );
     match e.help {
         Some(h) => d.help(h),
         None => d.help("expressions use numbers, names, + - * / ^, parentheses and functions such as sin(x), atan2(y, x), deg(x)"),
@@ -115,13 +110,12 @@ pub fn parse_frame(source: &str, s: &Spanned<String>) -> Result<Vec<RawStep>, Di
         }
         let name = p.ident();
         let name_span = start..p.pos;
-        p.expect('(', &format!("`(` after `{name}`"))
-            .map_err(|e| {
-                fail(SyntaxError {
-                    help: Some(STEP_HELP.into()),
-                    ..e
-                })
-            })?;
+        p.expect('(', &format!("`(` after `{name}`")).map_err(|e| {
+            fail(SyntaxError {
+                help: Some(STEP_HELP.into()),
+                ..e
+            })
+        })?;
         let mut args = vec![p.expr().map_err(fail)?];
         loop {
             p.skip_ws();

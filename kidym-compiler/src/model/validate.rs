@@ -6,7 +6,7 @@ use super::schema::{Num, NumList, RawBody, RawFile, RawNum, Str};
 use super::source::{self, RawStep, STEP_HELP, closest, is_identifier};
 use super::{Affine, Body, Coordinate, JointKind, Model, Point, Step, StepKind};
 use crate::sym::Graph;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use toml::Spanned;
 
 /// Reads and validates a model.
@@ -34,41 +34,93 @@ use toml::Spanned;
 /// assert_eq!(model.bodies[0].mass, 1.0);
 /// let bad = text.replace("\"ry(phi)\"", "\"ry(psi)\"");
 /// let err = kidym_compiler::model::parse_model("pendulum.toml", &bad).unwrap_err();
-/// assert!(err.render().contains("pendulum.toml:8:12"));
+/// assert!(err.render().contains("pendulum.toml:8:13")); // `psi`
 /// ```
 pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {
     let raw: RawFile = match toml::from_str(source) {
         Ok(raw) => raw,
-        Err(e) => return Err(Diagnostics::new(file, source, vec![toml_error(&e)])),
+        Err(e) => return Err(Diagnostics::new(file, source, vec![toml_error(&e, source)])),
     };
     let mut ctx = Ctx::new(source);
     let model = ctx.model(&raw);
-    if ctx.errors.is_empty() {
-        if let Some(m) = model {
-            return Ok(m);
-        }
+    if ctx.errors.is_empty()
+        && let Some(m) = model
+    {
+        return Ok(m);
     }
     if ctx.errors.is_empty() {
         ctx.errors
             .push(Diagnostic::whole_file("the model is incomplete"));
     }
+    // In file order (the checks run in dependency order); whole-file problems last.
+    ctx.errors
+        .sort_by_key(|d| d.span.as_ref().map_or(usize::MAX, |s| s.start));
     Err(Diagnostics::new(file, source, ctx.errors))
 }
 
-/// A TOML or schema error, rephrased where it helps.
-fn toml_error(e: &toml::de::Error) -> Diagnostic {
+/// A TOML or schema error, rephrased where it helps (`source` is the file's text).
+fn toml_error(e: &toml::de::Error, source: &str) -> Diagnostic {
     let msg = e.message().trim().to_string();
     let span = e.span().unwrap_or(0..0);
-    let help = if msg.starts_with("unknown field") {
-        "remove the key or correct its spelling; docs/model-format.md lists every key"
-    } else if msg.starts_with("missing field") {
-        "add the key; docs/model-format.md lists the required keys of each table"
-    } else if msg.starts_with("invalid type") {
-        "numbers are written as TOML numbers or as expression strings such as \"a2/2\""
-    } else {
-        "the file must be valid TOML (https://toml.io)"
-    };
-    Diagnostic::new(msg.clone(), span).label(msg).help(help)
+    // serde quotes the names it talks about in backticks.
+    let quoted: Vec<&str> = msg.split('`').skip(1).step_by(2).collect();
+    if msg.starts_with("unknown field") {
+        let key = quoted.first().copied().unwrap_or("");
+        let expected = &quoted[quoted.len().min(1)..];
+        let list = expected.join(", ");
+        let help = match closest(key, expected.iter().copied()) {
+            Some(c) => format!("did you mean `{c}`? the keys here are: {list}"),
+            None if expected.is_empty() => "remove the key".to_string(),
+            None => format!("remove the key or use one of: {list}"),
+        };
+        return Diagnostic::new(format!("unknown key `{key}`"), span)
+            .label("not a key of this table")
+            .help(help);
+    }
+    if msg.starts_with("missing field") {
+        let key = quoted.first().copied().unwrap_or("");
+        if key == "model" {
+            return Diagnostic::new("the file has no `[model]` table", span)
+                .label("expected `[model]`")
+                .help(
+                    "begin the file with\n[model]\nname = \"arm\"\ncoordinates = [\"q1\", \"q2\"]",
+                );
+        }
+        // The span is the table the key is missing from: its header or inline table.
+        let table = source
+            .get(span.clone())
+            .and_then(|t| t.lines().next())
+            .unwrap_or("")
+            .trim();
+        let example = match key {
+            "name" if table == "[model]" => {
+                "name = \"arm\" (the model's name, also the generated module's)"
+            }
+            "name" if table == "[[element]]" => "name = \"M1\" (drives are named)",
+            "name" => "name = \"link1\"",
+            "coordinates" => "coordinates = [\"q1\", \"q2\"] (the joint coordinates, in order)",
+            "frame" => "frame = \"rz(q1) tx(0.5)\" (the body frame relative to its parent's)",
+            "kind" => "kind = \"drive\" (or spring, damper, friction, rotor, force)",
+            "body" => "body = \"link2\" (the body the point is fixed in)",
+            "at" => "at = [x, y, z] (the position in the body frame, m)",
+            _ => "the key; docs/model-format.md lists the required keys of each table",
+        };
+        let message = if table.starts_with('[') {
+            format!("missing key `{key}` in {table}")
+        } else {
+            format!("missing key `{key}`")
+        };
+        return Diagnostic::new(message, span)
+            .label(format!("this table has no `{key}`"))
+            .help(format!("add {example}"));
+    }
+    if msg.starts_with("invalid type") || msg.starts_with("invalid length") {
+        return Diagnostic::new(msg, span)
+            .label("wrong type")
+            .help("numbers are TOML numbers or expression strings such as \"a2/2\"; names are strings; vectors are lists [x, y, z]");
+    }
+    Diagnostic::new(format!("invalid TOML: {msg}"), span)
+        .help("the file must be valid TOML (https://toml.io): key = value lines under [table] headers, strings in double quotes")
 }
 
 /// What names an expression may use.
@@ -90,7 +142,15 @@ pub(crate) struct Ctx<'a> {
     pub(crate) params: HashMap<String, f64>,
     /// Every parameter name with its span, to tell "defined later" from "undefined".
     pub(crate) all_params: HashMap<String, Span>,
+    /// Parameters that could not be evaluated (already reported): uses of them fail silently.
+    pub(crate) failed_params: HashSet<String>,
+    /// The coordinates, each once, in declaration order.
     pub(crate) coordinates: Vec<String>,
+    /// Where each coordinate is declared.
+    pub(crate) coordinate_spans: Vec<Span>,
+    /// Coordinates named in a frame that failed validation (already reported): not also
+    /// reported as unused.
+    pub(crate) excused: HashSet<usize>,
 }
 
 impl<'a> Ctx<'a> {
@@ -100,7 +160,10 @@ impl<'a> Ctx<'a> {
             errors: Vec::new(),
             params: HashMap::new(),
             all_params: HashMap::new(),
+            failed_params: HashSet::new(),
             coordinates: Vec::new(),
+            coordinate_spans: Vec::new(),
+            excused: HashSet::new(),
         }
     }
 
@@ -128,11 +191,11 @@ impl<'a> Ctx<'a> {
             None => [0.0, 0.0, -9.81],
         };
         let (bodies, spans) = self.bodies(&raw.bodies);
-        let coordinates = self.coordinate_joints(&m.coordinates, &bodies, &spans);
+        let (coordinates, joints_found) = self.coordinate_joints(&bodies, &spans);
         let points = self.points(raw, &bodies);
         let mut model = Model {
             name,
-            coordinates: coordinates?,
+            coordinates,
             gravity,
             parameters: Vec::new(),
             bodies,
@@ -153,9 +216,9 @@ impl<'a> Ctx<'a> {
                     .map(|&v| (k.get_ref().clone(), v))
             })
             .collect();
-        self.elements(raw, &mut model, &m.coordinates);
+        self.elements(raw, &mut model);
         self.limits(raw, &mut model);
-        Some(model)
+        joints_found.then_some(model)
     }
 
     fn declare_coordinates(&mut self, coords: &Spanned<Vec<Str>>) {
@@ -188,10 +251,12 @@ impl<'a> Ctx<'a> {
                 self.error(
                     Diagnostic::new(format!("coordinate `{n}` is listed twice"), c.span())
                         .label("second listing")
-                        .help("each coordinate is listed once"),
+                        .help("each coordinate is listed once: remove this one, or rename it if it is another joint's"),
                 );
+                continue;
             }
             self.coordinates.push(n.clone());
+            self.coordinate_spans.push(c.span());
         }
     }
 
@@ -213,6 +278,7 @@ impl<'a> Ctx<'a> {
                         .label("not a free identifier")
                         .help("parameter names are identifiers other than t, pi and the function names"),
                 );
+                self.failed_params.insert(n.clone());
                 continue;
             }
             if self.coordinates.contains(n) {
@@ -224,16 +290,23 @@ impl<'a> Ctx<'a> {
                     .label("also a coordinate")
                     .help("rename the parameter"),
                 );
+                self.failed_params.insert(n.clone());
                 continue;
             }
-            if let Some(x) = self.number(v, &format!("parameter `{n}`")) {
-                self.params.insert(n.clone(), x);
+            match self.number(v, &format!("parameter `{n}`")) {
+                Some(x) => {
+                    self.params.insert(n.clone(), x);
+                }
+                None => {
+                    self.failed_params.insert(n.clone());
+                }
             }
         }
     }
 
-    /// Resolves a name in an expression.
-    fn lookup(&self, name: &str, span: &Span, scope: Scope) -> Result<Symbol, Diagnostic> {
+    /// Resolves a name in an expression; `Err(None)` for a name whose own definition has
+    /// already been reported.
+    fn lookup(&self, name: &str, span: &Span, scope: Scope) -> Result<Symbol, Option<Diagnostic>> {
         if let Some(&v) = self.params.get(name) {
             return Ok(Symbol::Const(v));
         }
@@ -242,11 +315,11 @@ impl<'a> Ctx<'a> {
         }
         if let Some(i) = self.coordinates.iter().position(|c| c == name) {
             return if scope == Scope::Constant {
-                Err(
+                Err(Some(
                     Diagnostic::new(format!("coordinate `{name}` in a constant"), span.clone())
                         .label("a coordinate varies")
                         .help("this value must be a constant: a number, parameters and pi"),
-                )
+                ))
             } else {
                 Ok(Symbol::Coordinate(i))
             };
@@ -255,18 +328,21 @@ impl<'a> Ctx<'a> {
             return if scope == Scope::CoordinatesAndTime {
                 Ok(Symbol::Time)
             } else {
-                Err(
+                Err(Some(
                     Diagnostic::new("time `t` is not allowed here", span.clone())
                         .label("time")
-                        .help("only given forces (and motions) may depend on time"),
-                )
+                        .help("only the components of given forces (`force` elements) may depend on time"),
+                ))
             };
+        }
+        if self.failed_params.contains(name) {
+            return Err(None);
         }
         if let Some(def) = self.all_params.get(name) {
             let (line, _) = super::diagnostic::line_col(self.source, def.start);
-            return Err(Diagnostic::new(format!("parameter `{name}` is used before it is defined"), span.clone())
+            return Err(Some(Diagnostic::new(format!("parameter `{name}` is used before it is defined"), span.clone())
                 .label("defined later")
-                .help(format!("`{name}` is defined on line {line}; a parameter may use only the parameters above it: move it up")));
+                .help(format!("`{name}` is defined on line {line}; a parameter may use only the parameters above it: move it up"))));
         }
         let mut known: Vec<&str> = self.params.keys().map(String::as_str).collect();
         if scope != Scope::Constant {
@@ -278,11 +354,37 @@ impl<'a> Ctx<'a> {
             Some(c) => format!("did you mean `{c}`?"),
             None => format!("the names defined here are: {}", known.join(", ")),
         };
-        Err(
+        let what = if scope == Scope::Constant {
+            "not a parameter or constant"
+        } else {
+            "not a parameter, coordinate or constant"
+        };
+        Err(Some(
             Diagnostic::new(format!("undefined name `{name}`"), span.clone())
-                .label("not a parameter, coordinate or constant")
+                .label(what)
                 .help(help),
-        )
+        ))
+    }
+
+    /// Resolves every name of `e`, reporting each one that is wrong; false if any is.
+    fn resolve(&mut self, e: &mut Expr, scope: Scope) -> bool {
+        let mut problems: Vec<Option<Diagnostic>> = Vec::new();
+        let _ = e.resolve(
+            &mut |name: &str, span: &Span| match self.lookup(name, span, scope) {
+                Ok(s) => Ok(s),
+                Err(d) => {
+                    problems.push(d);
+                    Ok::<_, ()>(Symbol::Unresolved(name.to_string()))
+                }
+            },
+        );
+        let ok = problems.is_empty();
+        for d in problems.into_iter().flatten() {
+            if !self.errors.contains(&d) {
+                self.error(d);
+            }
+        }
+        ok
     }
 
     /// Parses and resolves an expression string.
@@ -294,21 +396,7 @@ impl<'a> Ctx<'a> {
                 return None;
             }
         };
-        let mut first = None;
-        let _ = e.resolve(
-            &mut |name: &str, span: &Span| match self.lookup(name, span, scope) {
-                Ok(s) => Ok(s),
-                Err(d) => {
-                    first.get_or_insert(d);
-                    Ok::<_, ()>(Symbol::Unresolved(name.to_string()))
-                }
-            },
-        );
-        if let Some(d) = first {
-            self.error(d);
-            return None;
-        }
-        Some(e)
+        self.resolve(&mut e, scope).then_some(e)
     }
 
     /// A number field: a TOML number or a constant expression, finite.
@@ -358,10 +446,14 @@ impl<'a> Ctx<'a> {
             return None;
         }
         let mut out = [0.0; 3];
+        let mut ok = true;
         for (o, n) in out.iter_mut().zip(items) {
-            *o = self.number(n, what)?;
+            match self.number(n, what) {
+                Some(x) => *o = x,
+                None => ok = false,
+            }
         }
-        Some(out)
+        ok.then_some(out)
     }
 
     /// The bodies in parent-first order, with the span of each body's name.
@@ -447,8 +539,9 @@ impl<'a> Ctx<'a> {
                 break;
             }
         }
+        let mut in_reported_loop = vec![false; raw.len()];
         for i in 0..raw.len() {
-            if placed[i] || parent[i].is_none() {
+            if placed[i] || parent[i].is_none() || in_reported_loop[i] {
                 continue;
             }
             // Walk up from i until a body repeats: that is the loop.
@@ -470,8 +563,11 @@ impl<'a> Ctx<'a> {
                         self.error(
                             Diagnostic::new(format!("the bodies form a loop: {}", names.join(" → ")), span)
                                 .label("this parent closes the loop")
-                                .help("bodies form a tree: follow the parents from any body and you must reach `base`"),
+                                .help("bodies form a tree: follow the parents from any body and you must reach `base`; give one body of the loop another parent (e.g. \"base\")"),
                         );
+                        for &c in &chain {
+                            in_reported_loop[c] = true;
+                        }
                     }
                     break;
                 }
@@ -484,47 +580,72 @@ impl<'a> Ctx<'a> {
         let mut bodies = Vec::new();
         let mut spans = Vec::new();
         for &i in &order {
+            let parent = parent[i].flatten().and_then(|j| new_index.get(&j).copied());
+            let (body, body_spans) = self.body(raw[i].get_ref(), parent);
+            bodies.push(body);
+            spans.push(body_spans);
+        }
+        // Bodies left out of the tree (their parent is unknown or in a loop, already
+        // reported) are still checked, so that all their problems show at once; their
+        // coordinates are not also reported as unused.
+        for i in (0..raw.len()).filter(|&i| !placed[i]) {
             let b = raw[i].get_ref();
-            let parent = parent[i].flatten().map(|j| new_index[&j]);
-            let (frame, step_spans) = self.frame(&b.frame);
-            let mass = b
-                .mass
-                .as_ref()
-                .and_then(|m| self.number(m, "mass"))
-                .unwrap_or(0.0);
-            if mass < 0.0 {
-                self.error(
-                    Diagnostic::new(
-                        format!("body `{}` has negative mass {mass}", b.name.get_ref()),
-                        b.mass.as_ref().map_or(b.name.span(), |m| m.span()),
-                    )
-                    .label("negative")
-                    .help("a mass is zero or positive, in kg"),
-                );
+            self.body(b, None);
+            self.excuse(b.frame.get_ref());
+        }
+        (bodies, spans)
+    }
+
+    /// Marks the coordinates named in `text` as accounted for by an error already reported.
+    fn excuse(&mut self, text: &str) {
+        for word in text.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+            if let Some(i) = self.coordinates.iter().position(|c| c == word) {
+                self.excused.insert(i);
             }
-            let center = b
-                .center
-                .as_ref()
-                .and_then(|c| self.vector(c, "centre of mass"))
-                .unwrap_or([0.0; 3]);
-            let inertia = match &b.inertia {
-                Some(list) => self.inertia(
-                    list,
-                    b.effective_inertia.as_ref().is_some_and(|e| *e.get_ref()),
-                ),
-                None => [[0.0; 3]; 3],
-            };
-            bodies.push(Body {
+        }
+    }
+
+    /// One body's own data (frame, mass, centre, inertia).
+    fn body(&mut self, b: &RawBody, parent: Option<usize>) -> (Body, BodySpans) {
+        let (frame, step_spans) = self.frame(&b.frame);
+        let mass = b
+            .mass
+            .as_ref()
+            .and_then(|m| self.number(m, "mass"))
+            .unwrap_or(0.0);
+        if mass < 0.0 {
+            self.error(
+                Diagnostic::new(
+                    format!("body `{}` has negative mass {mass}", b.name.get_ref()),
+                    b.mass.as_ref().map_or(b.name.span(), |m| m.span()),
+                )
+                .label("negative")
+                .help("a mass is zero or positive, in kg"),
+            );
+        }
+        let center = b
+            .center
+            .as_ref()
+            .and_then(|c| self.vector(c, "centre of mass"))
+            .unwrap_or([0.0; 3]);
+        let inertia = match &b.inertia {
+            Some(list) => self.inertia(
+                list,
+                b.effective_inertia.as_ref().is_some_and(|e| *e.get_ref()),
+            ),
+            None => [[0.0; 3]; 3],
+        };
+        (
+            Body {
                 name: b.name.get_ref().clone(),
                 parent,
                 frame,
                 mass,
                 center,
                 inertia,
-            });
-            spans.push(BodySpans { steps: step_spans });
-        }
-        (bodies, spans)
+            },
+            BodySpans { steps: step_spans },
+        )
     }
 
     /// A frame string → elementary steps, with the span of each step's joint argument.
@@ -533,15 +654,22 @@ impl<'a> Ctx<'a> {
             Ok(r) => r,
             Err(d) => {
                 self.error(d);
+                self.excuse(s.get_ref());
                 return (Vec::new(), Vec::new());
             }
         };
         let mut steps = Vec::new();
         let mut spans = Vec::new();
         for r in raw {
-            if let Some(step) = self.step(&r) {
-                steps.push(step);
-                spans.push(r.span.clone());
+            match self.step(&r) {
+                Some(step) => {
+                    steps.push(step);
+                    spans.push(r.span.clone());
+                }
+                None => {
+                    let text = self.source.get(r.span.clone()).unwrap_or(s.get_ref());
+                    self.excuse(text);
+                }
             }
         }
         (steps, spans)
@@ -558,7 +686,17 @@ impl<'a> Ctx<'a> {
             "ta" => (StepKind::Shift, None, 4),
             "ra" => (StepKind::Rotate, None, 4),
             other => {
-                let help = match closest(other, ["tx", "ty", "tz", "rx", "ry", "rz", "ta", "ra"]) {
+                // `rotz`, `transx`: the first letter says rotate or shift, the last the axis.
+                let short = match (other.chars().next(), other.chars().last()) {
+                    (Some(a @ ('r' | 't')), Some(b @ ('x' | 'y' | 'z'))) if other.len() > 2 => {
+                        Some(format!("{a}{b}"))
+                    }
+                    _ => None,
+                };
+                let help = match short
+                    .as_deref()
+                    .or_else(|| closest(other, ["tx", "ty", "tz", "rx", "ry", "rz", "ta", "ra"]))
+                {
                     Some(c) => format!("did you mean `{c}`? {STEP_HELP}"),
                     None => STEP_HELP.to_string(),
                 };
@@ -590,6 +728,7 @@ impl<'a> Ctx<'a> {
             return None;
         }
         let mut args = Vec::new();
+        let mut ok = true;
         for (k, a) in r.args.iter().enumerate() {
             let scope = if k + 1 == nargs {
                 Scope::Coordinates
@@ -597,21 +736,11 @@ impl<'a> Ctx<'a> {
                 Scope::Constant
             };
             let mut a = a.clone();
-            let mut first = None;
-            let _ = a.resolve(
-                &mut |name: &str, span: &Span| match self.lookup(name, span, scope) {
-                    Ok(s) => Ok(s),
-                    Err(d) => {
-                        first.get_or_insert(d);
-                        Ok::<_, ()>(Symbol::Unresolved(name.to_string()))
-                    }
-                },
-            );
-            if let Some(d) = first {
-                self.error(d);
-                return None;
-            }
+            ok &= self.resolve(&mut a, scope);
             args.push(a);
+        }
+        if !ok {
+            return None;
         }
         let axis = match axis {
             Some(a) => a,
@@ -708,12 +837,14 @@ pub(crate) struct BodySpans {
 // # Coordinates, points
 impl Ctx<'_> {
     /// Finds each coordinate's joint: exactly one step must use it.
+    ///
+    /// Returns one coordinate per declared name — a placeholder where the joint was not
+    /// found, so that the elements can still be checked — and whether every joint was found.
     fn coordinate_joints(
         &mut self,
-        decl: &Spanned<Vec<Str>>,
         bodies: &[Body],
         spans: &[BodySpans],
-    ) -> Option<Vec<Coordinate>> {
+    ) -> (Vec<Coordinate>, bool) {
         let mut uses: Vec<Vec<(usize, usize)>> = vec![Vec::new(); self.coordinates.len()];
         for (b, body) in bodies.iter().enumerate() {
             for (s, step) in body.frame.iter().enumerate() {
@@ -723,16 +854,31 @@ impl Ctx<'_> {
             }
         }
         let mut out = Vec::new();
+        let mut complete = true;
         for (i, u) in uses.iter().enumerate() {
-            let name = &self.coordinates[i];
+            let name = self.coordinates[i].clone();
+            let placeholder = Coordinate {
+                name: name.clone(),
+                body: 0,
+                step: 0,
+                kind: JointKind::Revolute,
+                range: None,
+                max_rate: None,
+            };
             match u.as_slice() {
+                [] if self.excused.contains(&i) => {
+                    out.push(placeholder);
+                    complete = false;
+                }
                 [] => {
-                    let span = decl.get_ref().get(i).map_or(decl.span(), |s| s.span());
+                    let span = self.coordinate_spans[i].clone();
                     self.error(
                         Diagnostic::new(format!("coordinate `{name}` is not used by any transform"), span)
                             .label("declared here, used nowhere")
                             .help(format!("put it in exactly one body frame, e.g. frame = \"rz({name})\", or remove it from the list")),
                     );
+                    out.push(placeholder);
+                    complete = false;
                 }
                 [(b, s)] => out.push(Coordinate {
                     name: name.clone(),
@@ -745,21 +891,23 @@ impl Ctx<'_> {
                     range: None,
                     max_rate: None,
                 }),
-                [(b0, _), rest @ ..] => {
+                [(b0, s0), rest @ ..] => {
                     let (b, s) = rest[0];
                     let (line, _) = super::diagnostic::line_col(
                         self.source,
-                        spans[*b0].steps.first().map_or(0, |s| s.start),
+                        spans[*b0].steps.get(*s0).map_or(0, |s| s.start),
                     );
                     self.error(
                         Diagnostic::new(format!("coordinate `{name}` is used by {} transforms", u.len()), spans[b].steps[s].clone())
                             .label("second use")
                             .help(format!("a coordinate is the amount of exactly one joint; it is already used in body `{}` (line {line}); add a coordinate for this joint", bodies[*b0].name)),
                     );
+                    out.push(placeholder);
+                    complete = false;
                 }
             }
         }
-        (out.len() == self.coordinates.len()).then_some(out)
+        (out, complete)
     }
 
     fn points(&mut self, raw: &RawFile, bodies: &[Body]) -> Vec<Point> {
@@ -845,18 +993,23 @@ impl Ctx<'_> {
         if ev[0] < -tol {
             self.error(
                 Diagnostic::new("the inertia tensor is not positive semi-definite", list.span())
-                    .label(format!("principal moments {:.6e}, {:.6e}, {:.6e}", ev[0], ev[1], ev[2]))
+                    .label(format!("principal moments {}, {}, {}", short(ev[0]), short(ev[1]), short(ev[2])))
                     .help("principal moments of inertia are zero or positive; check the signs of the products of inertia"),
             );
         } else if !effective && ev[0] + ev[1] < ev[2] - tol {
             self.error(
                 Diagnostic::new("the inertia violates the triangle inequality", list.span())
-                    .label(format!("{:.6e} + {:.6e} < {:.6e}", ev[0], ev[1], ev[2]))
+                    .label(format!("principal moments {} + {} < {}", short(ev[0]), short(ev[1]), short(ev[2])))
                     .help("no rigid body has these moments: each principal moment is at most the sum of the other two. If they are lumped or identified (effective) values, add `effective_inertia = true` to this body"),
             );
         }
         j
     }
+}
+
+/// A number rounded to 6 significant digits, in its shortest form (`0.03`, `-1.5e-7`).
+fn short(x: f64) -> String {
+    format!("{x:.5e}").parse::<f64>().unwrap_or(x).to_string()
 }
 
 impl Expr {

@@ -24,6 +24,19 @@ const KINDS: &[(&str, &[&str])] = &[
     ("force", &["name", "body", "at", "force", "moment", "frame"]),
 ];
 
+/// An example line for a required element key, for help texts.
+fn key_example(key: &str) -> String {
+    match key {
+        "name" => "name = \"M1\"".into(),
+        "coordinate" => "coordinate = \"q1\" (the coordinate it acts on)".into(),
+        "drive" => "drive = \"M1\" (the drive whose motor this is)".into(),
+        "body" => "body = \"link2\" (the body it acts on)".into(),
+        "stiffness" => "stiffness = 5.0 (N·m/rad, or N/m for a shift)".into(),
+        "coefficient" => "coefficient = 0.2 (N·m·s/rad, or N·s/m for a shift)".into(),
+        other => format!("{other} = ... to the element"),
+    }
+}
+
 /// The keys present in an element, with their spans.
 fn present(e: &RawElement) -> Vec<(&'static str, std::ops::Range<usize>)> {
     let mut out = Vec::new();
@@ -55,12 +68,7 @@ fn present(e: &RawElement) -> Vec<(&'static str, std::ops::Range<usize>)> {
 
 impl Ctx<'_> {
     /// Validates the elements into the model's lists.
-    pub(crate) fn elements(
-        &mut self,
-        raw: &RawFile,
-        model: &mut Model,
-        coords_decl: &Spanned<Vec<Str>>,
-    ) {
+    pub(crate) fn elements(&mut self, raw: &RawFile, model: &mut Model) {
         let mut drives: Vec<Option<Drive>> = vec![None; model.coordinates.len()];
         let mut names: Vec<String> = Vec::new();
         let mut rotor_of: Vec<bool> = vec![false; model.coordinates.len()];
@@ -233,16 +241,14 @@ impl Ctx<'_> {
                             continue;
                         }
                     };
-                    let span = e
-                        .value
-                        .as_ref()
-                        .or(e.positive.as_ref())
-                        .or(e.negative.as_ref());
-                    if !self.non_negative(
-                        positive.min(negative),
-                        span.map(|n| n.span()),
-                        "friction",
-                    ) {
+                    let span = |n: &Option<Num>| n.as_ref().map(|n| n.span());
+                    let ok = if e.value.is_some() {
+                        self.non_negative(positive, span(&e.value), "friction")
+                    } else {
+                        let p = self.non_negative(positive, span(&e.positive), "friction");
+                        self.non_negative(negative, span(&e.negative), "friction") && p
+                    };
+                    if !ok {
                         continue;
                     }
                     model.frictions.push(Friction {
@@ -287,20 +293,18 @@ impl Ctx<'_> {
                     let inertia = self.optional_number(&e.inertia, "rotor inertia", 0.0);
                     let ratio = self.optional_number(&e.ratio, "gear ratio", 1.0);
                     let viscous = self.optional_number(&e.viscous, "viscous friction", 0.0);
-                    let (cp, cn) = self.coulomb(&e.coulomb);
-                    let ok = self.non_negative(
+                    let (cp, cn, coulomb_ok) = self.coulomb(&e.coulomb);
+                    let inertia_ok = self.non_negative(
                         inertia,
                         e.inertia.as_ref().map(|n| n.span()),
                         "a rotor inertia",
-                    ) && self.non_negative(
+                    );
+                    let viscous_ok = self.non_negative(
                         viscous,
                         e.viscous.as_ref().map(|n| n.span()),
                         "motor viscous friction",
-                    ) && self.non_negative(
-                        cp.min(cn),
-                        e.coulomb.as_ref().map(|c| c.span()),
-                        "motor Coulomb friction",
                     );
+                    let ok = inertia_ok && viscous_ok && coulomb_ok;
                     if ratio == 0.0 {
                         self.error(Diagnostic::new("a gear ratio of zero", e.ratio.as_ref().map_or(head.clone(), |r| r.span())).label("zero").help("the gear ratio is motor angle per joint angle, e.g. 62.6; it may be negative"));
                         continue;
@@ -363,10 +367,7 @@ impl Ctx<'_> {
         for (c, d) in drives.iter().enumerate() {
             if d.is_none() && c < model.coordinates.len() {
                 let name = &model.coordinates[c].name;
-                let span = coords_decl
-                    .get_ref()
-                    .get(c)
-                    .map_or(coords_decl.span(), |s| s.span());
+                let span = self.coordinate_spans[c].clone();
                 self.error(
                     Diagnostic::new(format!("coordinate `{name}` has no drive"), span)
                         .label("no drive acts on it")
@@ -391,7 +392,7 @@ impl Ctx<'_> {
                     head.clone(),
                 )
                 .label(format!("`{key}` missing"))
-                .help(format!("add {key} = ... to the element")),
+                .help(format!("add {}", key_example(key))),
             );
         }
         v.as_ref()
@@ -413,7 +414,7 @@ impl Ctx<'_> {
                         head.clone(),
                     )
                     .label(format!("`{key}` missing"))
-                    .help(format!("add {key} = ... to the element")),
+                    .help(format!("add {}", key_example(key))),
                 );
                 None
             }
@@ -431,12 +432,17 @@ impl Ctx<'_> {
             return true;
         }
         let span = at.unwrap_or(0..0);
+        let help = if what.contains("friction") && !what.contains("viscous") {
+            format!(
+                "{what} is a magnitude, zero or positive: its direction follows from the motion"
+            )
+        } else {
+            format!("{what} is zero or positive")
+        };
         self.error(
             Diagnostic::new(format!("{what} is negative ({x})"), span)
                 .label("negative")
-                .help(format!(
-                    "{what} is a magnitude: zero or positive; the direction follows from the motion"
-                )),
+                .help(help),
         );
         false
     }
@@ -467,27 +473,29 @@ impl Ctx<'_> {
         }
     }
 
-    fn coulomb(&mut self, v: &Option<Spanned<RawCoulomb>>) -> (f64, f64) {
-        let Some(c) = v else { return (0.0, 0.0) };
+    /// A rotor's motor-side Coulomb friction: (positive, negative, valid).
+    fn coulomb(&mut self, v: &Option<Spanned<RawCoulomb>>) -> (f64, f64, bool) {
+        let Some(c) = v else {
+            return (0.0, 0.0, true);
+        };
+        let what = "motor Coulomb friction";
+        let one = |ctx: &mut Self, n: &Num| match ctx.number(n, what) {
+            Some(x) => (x, ctx.non_negative(x, Some(n.span()), what)),
+            None => (0.0, false),
+        };
         match c.get_ref() {
             RawCoulomb::One(n) => {
-                let x = self
-                    .number(&Spanned::new(c.span(), n.clone()), "Coulomb friction")
-                    .unwrap_or(0.0);
-                (x, x)
+                let (x, ok) = one(self, &Spanned::new(c.span(), n.clone()));
+                (x, x, ok)
             }
             RawCoulomb::Pair(list) if list.len() == 2 => {
-                let p = self
-                    .number(&Spanned::new(c.span(), list[0].clone()), "Coulomb friction")
-                    .unwrap_or(0.0);
-                let n = self
-                    .number(&Spanned::new(c.span(), list[1].clone()), "Coulomb friction")
-                    .unwrap_or(0.0);
-                (p, n)
+                let (p, p_ok) = one(self, &list[0]);
+                let (n, n_ok) = one(self, &list[1]);
+                (p, n, p_ok && n_ok)
             }
             RawCoulomb::Pair(list) => {
                 self.error(Diagnostic::new(format!("Coulomb friction takes one value or two, found {}", list.len()), c.span()).label("wrong length").help("write coulomb = 0.4 or coulomb = [0.395, 0.435] (positive rates, negative rates; magnitudes)"));
-                (0.0, 0.0)
+                (0.0, 0.0, false)
             }
         }
     }
