@@ -1,13 +1,16 @@
 //! Compile-fail tests of `kidym::model!`: a bad model is a compiler error at the macro call
 //! that carries the model file's name, line and column and quotes it with a caret — the same
 //! text as `kidym check` — never a proc-macro panic. Expected outputs are the `.stderr` files
-//! next to the cases; regenerate them with `TRYBUILD=overwrite cargo test --test ui` and review.
+//! next to the cases (this test lives in the macro crate so that trybuild builds only its
+//! small set of dev-dependencies); regenerate them with `TRYBUILD=overwrite cargo test -p kidym-macros --test ui` and review.
 
 #[test]
 fn ui() {
     // trybuild compiles the cases in a generated crate under `target/`, whose
     // CARGO_MANIFEST_DIR is not this one: tell the macro where model paths start.
     // SAFETY: this test binary has one test, so no other thread reads the environment.
-    unsafe { std::env::set_var("KIDYM_MANIFEST_DIR", env!("CARGO_MANIFEST_DIR")) };
+    // The cases name model files of the workspace root (tests/malformed/).
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the macro crate is inside the workspace");
+    unsafe { std::env::set_var("KIDYM_MANIFEST_DIR", root) };
     trybuild::TestCases::new().compile_fail("tests/ui/*.rs");
 }
