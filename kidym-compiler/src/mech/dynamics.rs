@@ -61,11 +61,10 @@ impl Mechanics<'_> {
             };
             let wr = spatial::mtv(g, &r_mat, parent.omega);
             let ar = spatial::mtv(g, &r_mat, parent.alpha);
-            let ax = spatial::cross(g, parent.alpha, r);
-            let wxr = spatial::cross(g, parent.omega, r);
-            let wwxr = spatial::cross(g, parent.omega, wxr);
-            let at = spatial::vadd(g, parent.acc, ax);
-            let at = spatial::vadd(g, at, wwxr);
+            // α × r + ω × (ω × r) = U r, with U shared by every child and the body itself.
+            let u_parent = spatial::u_matrix(g, parent.omega, parent.alpha);
+            let ur_p = spatial::mv(g, &u_parent, r);
+            let at = spatial::vadd(g, parent.acc, ur_p);
             let mut acc = spatial::mtv(g, &r_mat, at);
             let u = node.axis;
             let (omega, alpha) = match node.kind {
@@ -165,11 +164,9 @@ impl Mechanics<'_> {
             // f = m a + α × h + ω × (ω × h);  n = I α + ω × (I ω) + h × a
             let ma = spatial::vscale(g, m, mo.acc);
             let hv = spatial::vconst(g, h);
-            let axh = spatial::cross(g, mo.alpha, hv);
-            let wxh = spatial::cross(g, mo.omega, hv);
-            let wwxh = spatial::cross(g, mo.omega, wxh);
-            let f = spatial::vadd(g, ma, axh);
-            let mut f = spatial::vadd(g, f, wwxh);
+            let u = spatial::u_matrix(g, mo.omega, mo.alpha);
+            let uh = spatial::mv(g, &u, hv);
+            let mut f = spatial::vadd(g, ma, uh);
             let ia = spatial::cmv(g, &inertia, mo.alpha);
             let iw = spatial::cmv(g, &inertia, mo.omega);
             let gyro = spatial::cross(g, mo.omega, iw);

@@ -84,6 +84,24 @@ pub fn cross_const(g: &mut Graph, a: V3, c: [f64; 3]) -> V3 {
     })
 }
 
+/// `U = [α]× + [ω]×[ω]×`, so that `U r = α × r + ω × (ω × r)` for any `r`: built once
+/// per frame, it serves every offset (children's joints, the centre of mass) with one
+/// matrix–vector product instead of three cross products each.
+pub fn u_matrix(g: &mut Graph, w: V3, a: V3) -> M3 {
+    let sq = w.map(|x| g.mul(x, x));
+    let xy = g.mul(w[0], w[1]);
+    let yz = g.mul(w[1], w[2]);
+    let xz = g.mul(w[0], w[2]);
+    let d0 = g.add(sq[1], sq[2]);
+    let d1 = g.add(sq[0], sq[2]);
+    let d2 = g.add(sq[0], sq[1]);
+    [
+        [g.neg(d0), g.sub(xy, a[2]), g.add(xz, a[1])],
+        [g.add(xy, a[2]), g.neg(d1), g.sub(yz, a[0])],
+        [g.sub(xz, a[1]), g.add(yz, a[0]), g.neg(d2)],
+    ]
+}
+
 /// `M a`.
 pub fn mv(g: &mut Graph, m: &M3, a: V3) -> V3 {
     let mut out = [a[0]; 3];
