@@ -73,18 +73,16 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
                 (norm - 1.0).abs() < 1e-12,
                 "{name}: quaternion of body {b} not unit: {norm}"
             );
-            for i in 0..3 {
-                assert!(
-                    (p.position[i] - m.position[i]).abs() < 1e-12,
-                    "{name}: position of body {b}"
-                );
-                for j in 0..3 {
-                    assert!(
-                        (r[i][j] - m.rotation[(i, j)]).abs() < 1e-12,
-                        "{name}: rotation of body {b}"
-                    );
-                }
-            }
+            let position = m.position.as_slice();
+            assert!(
+                rel_err(&p.position, position) < 1e-12,
+                "{name}: position of body {b}"
+            );
+            let rotation: Vec<f64> = (0..9).map(|k| m.rotation[(k / 3, k % 3)]).collect();
+            assert!(
+                rel_err(r.as_flattened(), &rotation) < 1e-12,
+                "{name}: rotation of body {b}"
+            );
             let tw = &twists[6 * b..6 * b + 6];
             let want = [m.velocity.as_slice(), m.omega.as_slice()].concat();
             assert!(

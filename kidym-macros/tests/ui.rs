@@ -10,7 +10,9 @@ fn ui() {
     // CARGO_MANIFEST_DIR is not this one: tell the macro where model paths start.
     // SAFETY: this test binary has one test, so no other thread reads the environment.
     // The cases name model files of the workspace root (tests/malformed/).
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("the macro crate is inside the workspace");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the macro crate is inside the workspace");
     unsafe { std::env::set_var("KIDYM_MANIFEST_DIR", root) };
     trybuild::TestCases::new().compile_fail("tests/ui/*.rs");
 }
