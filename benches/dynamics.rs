@@ -10,6 +10,9 @@
 //! 9.80665 m/s² where the model file says 9.81: the same operations, other numbers
 //! (`tests/dynibo.rs` checks the two agree at equal gravity).
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use kidym::compiler::eval::{self, Interpreted};
 use kidym::compiler::reference::Reference;
@@ -31,23 +34,15 @@ struct State {
 
 /// `N` states: q uniform in the joint ranges, rates and accelerations in [-2, 2].
 fn states() -> Vec<State> {
-    // SplitMix64, fixed seed.
-    let mut x: u64 = 0x5EED_0560;
-    let mut unit = move || {
-        x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = x;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = common::Rng::new(0x5EED_0560);
     (0..N)
         .map(|_| {
             let q = puma560::RANGES.map(|r| {
                 let (lo, hi) = r.unwrap();
-                lo + (hi - lo) * unit()
+                rng.range(lo, hi)
             });
-            let qd = [(); 6].map(|_| 4.0 * unit() - 2.0);
-            let qdd = [(); 6].map(|_| 4.0 * unit() - 2.0);
+            let qd = [(); 6].map(|_| rng.range(-2.0, 2.0));
+            let qdd = [(); 6].map(|_| rng.range(-2.0, 2.0));
             State { q, qd, qdd }
         })
         .collect()

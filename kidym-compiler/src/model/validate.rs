@@ -431,8 +431,13 @@ impl<'a> Ctx<'a> {
         }
     }
 
-    /// A 3-vector of constants.
-    pub(crate) fn vector(&mut self, list: &NumList, what: &str) -> Option<[f64; 3]> {
+    /// The three items of a 3-vector, or a reported error.
+    pub(crate) fn three<'l>(
+        &mut self,
+        list: &'l NumList,
+        what: &str,
+        help: &str,
+    ) -> Option<&'l [Num]> {
         let items = list.get_ref();
         if items.len() != 3 {
             self.error(
@@ -441,10 +446,16 @@ impl<'a> Ctx<'a> {
                     list.span(),
                 )
                 .label("not a 3-vector")
-                .help("write [x, y, z]"),
+                .help(help),
             );
             return None;
         }
+        Some(items)
+    }
+
+    /// A 3-vector of constants.
+    pub(crate) fn vector(&mut self, list: &NumList, what: &str) -> Option<[f64; 3]> {
+        let items = self.three(list, what, "write [x, y, z]")?;
         let mut out = [0.0; 3];
         let mut ok = true;
         for (o, n) in out.iter_mut().zip(items) {

@@ -512,18 +512,11 @@ impl Ctx<'_> {
         let Some(list) = list else {
             return Some([zero(), zero(), zero()]);
         };
-        let items = list.get_ref();
-        if items.len() != 3 {
-            self.error(
-                Diagnostic::new(
-                    format!("{what} needs 3 components, found {}", items.len()),
-                    list.span(),
-                )
-                .label("not a 3-vector")
-                .help("write [x, y, z]; components may use t and the coordinates"),
-            );
-            return None;
-        }
+        let items = self.three(
+            list,
+            what,
+            "write [x, y, z]; components may use t and the coordinates",
+        )?;
         let mut out = Vec::new();
         for n in items {
             out.push(self.varying(n, Scope::CoordinatesAndTime)?);
