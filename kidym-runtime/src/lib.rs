@@ -16,10 +16,12 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+mod jet;
 mod model;
 mod pose;
 mod scalar;
 
+pub use jet::Jet;
 pub use model::Model;
 pub use pose::{Pose, Twist};
 pub use scalar::Scalar;

@@ -135,6 +135,10 @@ fn instr(i: &crate::sym::Instr, names: &Names) -> TokenStream {
         }
         (Op::Atan2, _, _) => quote!(#a.atan2(#b)),
         (Op::Pow, _, _) => quote!(#a.powf(#b)),
+        (Op::Select, _, _) => {
+            let c = names.operand(i.c);
+            quote!(if #c.value() > 0.0 { #a } else { #b })
+        }
     };
     quote!(let #dst = #rhs;)
 }

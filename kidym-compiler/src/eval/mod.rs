@@ -59,6 +59,13 @@ pub fn run<S: Scalar>(program: &Program, inputs: &[S], slots: &mut Vec<S>, outpu
             (Op::Call(f), a, _) => f.apply(get(slots, a)),
             (Op::Atan2, a, b) => get(slots, a).atan2(get(slots, b)),
             (Op::Pow, a, b) => get(slots, a).powf(get(slots, b)),
+            (Op::Select, a, b) => {
+                if get(slots, ins.c).value() > 0.0 {
+                    get(slots, a)
+                } else {
+                    get(slots, b)
+                }
+            }
         };
         slots[d] = v;
     }

@@ -244,6 +244,29 @@ impl Graph {
         self.intern(Node::Pow(a, b))
     }
 
+    /// `if c > 0 { a } else { b }`.
+    pub fn select(&mut self, c: ExprId, a: ExprId, b: ExprId) -> ExprId {
+        if a == b {
+            return a;
+        }
+        if let Some(v) = self.const_value(c) {
+            return if v > 0.0 { a } else { b };
+        }
+        self.intern(Node::Select(c, a, b))
+    }
+
+    /// `a / b` where `b` may vanish: `b` is replaced by `tiny` (keeping its sign) when
+    /// `|b| < tiny`, so that the quotient stays finite at degenerate inputs.
+    pub fn guarded_div(&mut self, a: ExprId, b: ExprId, tiny: f64) -> ExprId {
+        let mag = self.call(Func::Abs, b);
+        let t = self.cst(tiny);
+        let margin = self.sub(mag, t);
+        let nt = self.cst(-tiny);
+        let floor = self.select(b, t, nt);
+        let den = self.select(margin, b, floor);
+        self.div(a, den)
+    }
+
     /// `atan2(y, x)`.
     pub fn atan2(&mut self, y: ExprId, x: ExprId) -> ExprId {
         if let (Some(a), Some(b)) = (self.const_value(y), self.const_value(x)) {

@@ -23,6 +23,8 @@ pub struct OpCount {
     pub inverse_trig: usize,
     /// Other calls: `exp`, `ln`, `pow`, `abs`, `sign`.
     pub other: usize,
+    /// Selections (`if c > 0 { a } else { b }`).
+    pub select: usize,
 }
 
 impl OpCount {
@@ -38,6 +40,7 @@ impl OpCount {
                 Op::SinCos => c.trig += 1,
                 Op::Atan2 => c.inverse_trig += 1,
                 Op::Pow => c.other += 1,
+                Op::Select => c.select += 1,
                 Op::Call(f) => match f {
                     Func::Sin | Func::Cos | Func::Tan => c.trig += 1,
                     Func::Asin | Func::Acos | Func::Atan => c.inverse_trig += 1,
@@ -71,6 +74,9 @@ impl fmt::Display for OpCount {
         )?;
         if self.other > 0 {
             write!(f, ", {} other", self.other)?;
+        }
+        if self.select > 0 {
+            write!(f, ", {} select", self.select)?;
         }
         Ok(())
     }

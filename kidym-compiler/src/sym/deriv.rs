@@ -155,6 +155,7 @@ impl Graph {
                 let den = self.add(x2, y2);
                 self.div(num, den)
             }
+            Node::Select(c, a, b) => self.select(c, d(a), d(b)),
             Node::Pow(a, b) => {
                 // a^b (b' ln a + b a'/a)
                 let la = self.call(Func::Ln, a);

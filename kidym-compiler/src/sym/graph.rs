@@ -98,22 +98,25 @@ pub enum Node {
     Atan2(ExprId, ExprId),
     /// `a ^ b` for a non-integer constant or a symbolic exponent.
     Pow(ExprId, ExprId),
+    /// `if c > 0 { a } else { b }` (on the value; a jet's derivatives follow the branch).
+    Select(ExprId, ExprId, ExprId),
 }
 
 impl Node {
     /// The node's operands.
     pub fn children(&self) -> impl Iterator<Item = ExprId> {
-        let (a, b) = match *self {
-            Node::Const(_) | Node::Var(_) => (None, None),
-            Node::Neg(a) | Node::Call(_, a) => (Some(a), None),
+        let (a, b, c) = match *self {
+            Node::Const(_) | Node::Var(_) => (None, None, None),
+            Node::Neg(a) | Node::Call(_, a) => (Some(a), None, None),
             Node::Add(a, b)
             | Node::Sub(a, b)
             | Node::Mul(a, b)
             | Node::Div(a, b)
             | Node::Atan2(a, b)
-            | Node::Pow(a, b) => (Some(a), Some(b)),
+            | Node::Pow(a, b) => (Some(a), Some(b), None),
+            Node::Select(c, a, b) => (Some(c), Some(a), Some(b)),
         };
-        a.into_iter().chain(b)
+        a.into_iter().chain(b).chain(c)
     }
 }
 

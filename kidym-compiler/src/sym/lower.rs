@@ -43,9 +43,12 @@ pub enum Op {
     Pow,
     /// `sin a` into `dst` and `cos a` into `dst + 1`, in one call.
     SinCos,
+    /// `if c > 0 { a } else { b }`, deciding on the value of `c`.
+    Select,
 }
 
-/// One instruction: `dst ← op(a, b)` (`b` is ignored by one-operand ops).
+/// One instruction: `dst ← op(a, b)` (`b` is ignored by one-operand ops; [`Op::Select`]
+/// reads `c` too: `dst ← if c > 0 { a } else { b }`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Instr {
     /// The operation.
@@ -56,6 +59,8 @@ pub struct Instr {
     pub a: Arg,
     /// Second operand.
     pub b: Arg,
+    /// The condition of [`Op::Select`] (equal to `a` otherwise).
+    pub c: Arg,
 }
 
 /// A lowered function: named inputs, instructions, outputs.
@@ -148,6 +153,7 @@ impl Graph {
                                 dst: slots,
                                 a: arg(x),
                                 b: arg(x),
+                                c: arg(x),
                             });
                             args.insert(s, Arg::Slot(slots));
                             args.insert(c, Arg::Slot(slots + 1));
@@ -165,12 +171,25 @@ impl Graph {
                 Node::Div(x, y) => (Op::Div, arg(x), arg(y)),
                 Node::Atan2(x, y) => (Op::Atan2, arg(x), arg(y)),
                 Node::Pow(x, y) => (Op::Pow, arg(x), arg(y)),
+                Node::Select(c, x, y) => {
+                    instrs.push(Instr {
+                        op: Op::Select,
+                        dst: slots,
+                        a: arg(x),
+                        b: arg(y),
+                        c: arg(c),
+                    });
+                    args.insert(id, Arg::Slot(slots));
+                    slots += 1;
+                    continue;
+                }
             };
             instrs.push(Instr {
                 op,
                 dst: slots,
                 a,
                 b,
+                c: a,
             });
             args.insert(id, Arg::Slot(slots));
             slots += 1;
