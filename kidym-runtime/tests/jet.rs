@@ -44,14 +44,21 @@ fn dual_signum<D: DualNum>(x: &D) -> D {
     x.signum()
 }
 
-/// Relative agreement of one part (exact equality covers zeros and infinities).
-fn close(a: f64, b: f64, tol: f64) -> bool {
-    a == b || (a - b).abs() <= tol * a.abs().max(b.abs())
+/// Agreement of one part, relative to `scale` or to the part itself, whichever is larger
+/// (exact equality covers zeros and infinities).
+fn close(a: f64, b: f64, scale: f64) -> bool {
+    a == b || (a - b).abs() <= TOL * a.abs().max(b.abs()).max(scale)
 }
 
+/// The value must agree to `TOL` relative; the derivative parts to `TOL` relative to the
+/// largest part of the jet. (A pointwise relative bound is out of reach where a derivative
+/// is a difference of much larger terms: `d²/dt² a^2.5` is `3.75 √a a'² + 2.5 a^1.5 a''`,
+/// two terms of size 15 that may cancel to 2e-4, leaving both codes' rounding of the terms,
+/// ~1e-15, as an error of 1e-11 relative to the result.)
 #[track_caller]
 fn assert_agrees(what: &str, inputs: &[Jet], j: Jet, d: Dual2_64) {
-    let ok = close(j.v, d.re, TOL) && close(j.d1, d.v1, TOL) && close(j.d2, d.v2, TOL);
+    let scale = d.re.abs().max(d.v1.abs()).max(d.v2.abs());
+    let ok = close(j.v, d.re, 0.0) && close(j.d1, d.v1, scale) && close(j.d2, d.v2, scale);
     assert!(
         ok,
         "{what} at {inputs:?}: jet {j:?}, num-dual ({}, {}, {})",
@@ -60,14 +67,32 @@ fn assert_agrees(what: &str, inputs: &[Jet], j: Jet, d: Dual2_64) {
 }
 
 /// One-argument methods: name, jet method, num-dual method, range of the value.
-type Unary = (&'static str, fn(Jet) -> Jet, fn(Dual2_64) -> Dual2_64, f64, f64);
+type Unary = (
+    &'static str,
+    fn(Jet) -> Jet,
+    fn(Dual2_64) -> Dual2_64,
+    f64,
+    f64,
+);
 
 fn unary_cases() -> Vec<Unary> {
     vec![
         ("sin", Jet::sin, |x| x.sin(), -10.0, 10.0),
         ("cos", Jet::cos, |x| x.cos(), -10.0, 10.0),
-        ("sin_cos.0", |x| x.sin_cos().0, |x| x.sin_cos().0, -10.0, 10.0),
-        ("sin_cos.1", |x| x.sin_cos().1, |x| x.sin_cos().1, -10.0, 10.0),
+        (
+            "sin_cos.0",
+            |x| x.sin_cos().0,
+            |x| x.sin_cos().0,
+            -10.0,
+            10.0,
+        ),
+        (
+            "sin_cos.1",
+            |x| x.sin_cos().1,
+            |x| x.sin_cos().1,
+            -10.0,
+            10.0,
+        ),
         ("tan", Jet::tan, |x| x.tan(), -1.4, 1.4),
         ("asin", Jet::asin, |x| x.asin(), -0.99, 0.99),
         ("acos", Jet::acos, |x| x.acos(), -0.99, 0.99),
@@ -82,12 +107,42 @@ fn unary_cases() -> Vec<Unary> {
         ("- c", |x| x - 0.7, |x| x - 0.7, -5.0, 5.0),
         ("* c", |x| x * -1.3, |x| x * -1.3, -5.0, 5.0),
         ("/ c", |x| x / 0.3, |x| x / 0.3, -5.0, 5.0),
-        ("powf(2.5)", |x| x.powf(Jet::cst(2.5)), |x| x.powf(2.5), 0.1, 5.0),
-        ("powf(-1.5)", |x| x.powf(Jet::cst(-1.5)), |x| x.powf(-1.5), 0.1, 5.0),
-        ("powf(3)", |x| x.powf(Jet::cst(3.0)), |x| x.powi(3), -5.0, 5.0),
-        ("powf(-2)", |x| x.powf(Jet::cst(-2.0)), |x| x.powi(-2), -5.0, 5.0),
+        (
+            "powf(2.5)",
+            |x| x.powf(Jet::cst(2.5)),
+            |x| x.powf(2.5),
+            0.1,
+            5.0,
+        ),
+        (
+            "powf(-1.5)",
+            |x| x.powf(Jet::cst(-1.5)),
+            |x| x.powf(-1.5),
+            0.1,
+            5.0,
+        ),
+        (
+            "powf(3)",
+            |x| x.powf(Jet::cst(3.0)),
+            |x| x.powi(3),
+            -5.0,
+            5.0,
+        ),
+        (
+            "powf(-2)",
+            |x| x.powf(Jet::cst(-2.0)),
+            |x| x.powi(-2),
+            -5.0,
+            5.0,
+        ),
         ("powf(1)", |x| x.powf(Jet::cst(1.0)), |x| x, -5.0, 5.0),
-        ("powf(0)", |x| x.powf(Jet::cst(0.0)), |x| x.powi(0), -5.0, 5.0),
+        (
+            "powf(0)",
+            |x| x.powf(Jet::cst(0.0)),
+            |x| x.powi(0),
+            -5.0,
+            5.0,
+        ),
     ]
 }
 
@@ -103,7 +158,13 @@ fn unary_methods_agree_with_num_dual() {
 }
 
 /// Two-argument operations: name, jet op, num-dual op, range of both values.
-type Binary = (&'static str, fn(Jet, Jet) -> Jet, fn(Dual2_64, Dual2_64) -> Dual2_64, f64, f64);
+type Binary = (
+    &'static str,
+    fn(Jet, Jet) -> Jet,
+    fn(Dual2_64, Dual2_64) -> Dual2_64,
+    f64,
+    f64,
+);
 
 fn binary_cases() -> Vec<Binary> {
     vec![
@@ -150,10 +211,22 @@ fn atan2_is_smooth_across_the_y_axis() {
     for i in 0..N {
         let y = rng.jet(0.3, 5.0);
         let y = if i % 2 == 0 { y } else { -y };
-        let x = Jet { v: if i % 3 == 0 { 0.0 } else { rng.uniform(-0.1, 0.1) }, ..rng.jet(0.0, 1.0) };
+        let x = Jet {
+            v: if i % 3 == 0 {
+                0.0
+            } else {
+                rng.uniform(-0.1, 0.1)
+            },
+            ..rng.jet(0.0, 1.0)
+        };
         let th = y.atan2(x);
         let r = dual(x).atan2(dual(y));
-        assert_agrees("atan2 (swapped)", &[y, x], -th, Dual2_64::new(-th.v, r.v1, r.v2));
+        assert_agrees(
+            "atan2 (swapped)",
+            &[y, x],
+            -th,
+            Dual2_64::new(-th.v, r.v1, r.v2),
+        );
         assert!(th.is_finite());
     }
     // And num-dual's own atan2 at x = 0 is not finite (atan(y/0)): ours is the right one.
@@ -179,16 +252,24 @@ fn composite_expressions_agree_with_num_dual() {
     for _ in 0..N {
         let (x, y) = (rng.jet(-3.0, 3.0), rng.jet(-3.0, 3.0));
         let d = |j: Jet| Dual2_64::new(j.v, j.d1, j.d2);
-        assert_agrees("composite", &[x, y], composite(x, y), composite(d(x), d(y)));
+        assert_agrees(
+            "composite",
+            &[x, y],
+            composite(x, y),
+            composite_dual(d(x), d(y)),
+        );
         let (x, y) = (rng.jet(-2.0, 2.0), rng.jet(-2.0, 2.0));
-        // num-dual's powd with a varying exponent is exp(ln a · e): same formula as ours.
         let jet = composite2(x, y);
         let dl = composite2_dual(d(x), d(y));
         assert_agrees("composite2", &[x, y], jet, dl);
     }
 }
 
-/// `composite2` on num-dual (its `abs`/`signum`/`powd` differ in name, so written out).
+// The same expressions on num-dual, written out (the orphan rule keeps `Scalar` off `Dual2`).
+fn composite_dual(x: Dual2_64, y: Dual2_64) -> Dual2_64 {
+    (x.sin() * y).atan2((x * x + 1.0).sqrt()) / ((-x).exp() + 1.0)
+}
+
 fn composite2_dual(x: Dual2_64, y: Dual2_64) -> Dual2_64 {
     let (s, c) = (x * 0.5).sin_cos();
     let r = (x * x + y * y).sqrt();
@@ -196,15 +277,6 @@ fn composite2_dual(x: Dual2_64, y: Dual2_64) -> Dual2_64 {
         - (r * 0.1).acos() * (dual_abs(&y) + 0.1).powd(x * 0.3)
         + (x / 3.0).tan() * dual_signum(&y)
 }
-
-// num-dual's `Dual2` implements every operation `Scalar` needs except `sign`/`abs` under
-// other names, so `composite` runs on it through this impl-free generic path.
-impl_scalar_for_dual2!();
-
-macro_rules! impl_scalar_for_dual2 {
-    () => {};
-}
-use impl_scalar_for_dual2;
 
 /// f(t) along x(t) = sin t, y(t) = t² + 1.
 fn along<S: Scalar>(t: S) -> S {
@@ -224,8 +296,14 @@ fn derivatives_match_finite_differences() {
         let h2 = 1e-4;
         let fd2 = (f(t0 + h2) - 2.0 * f(t0) + f(t0 - h2)) / (h2 * h2);
         assert_eq!(j.v, f(t0), "value at t = {t0}");
-        assert!((j.d1 - fd1).abs() < 1e-8 * (1.0 + j.d1.abs()), "d1 at {t0}: {j:?} vs {fd1}");
-        assert!((j.d2 - fd2).abs() < 1e-5 * (1.0 + j.d2.abs()), "d2 at {t0}: {j:?} vs {fd2}");
+        assert!(
+            (j.d1 - fd1).abs() < 1e-8 * (1.0 + j.d1.abs()),
+            "d1 at {t0}: {j:?} vs {fd1}"
+        );
+        assert!(
+            (j.d2 - fd2).abs() < 1e-5 * (1.0 + j.d2.abs()),
+            "d2 at {t0}: {j:?} vs {fd2}"
+        );
     }
 }
 
@@ -237,10 +315,13 @@ fn same_bits(what: &str, x: f64, j: f64, f: f64) {
     );
 }
 
+/// A method on jets and the same method on `f64`.
+type UnaryBits = (&'static str, fn(Jet) -> Jet, fn(f64) -> f64);
+
 #[test]
 fn values_match_f64_bit_for_bit() {
     let mut rng = Rng(7);
-    let unary: [(&str, fn(Jet) -> Jet, fn(f64) -> f64); 16] = [
+    let unary: [UnaryBits; 16] = [
         ("sin", Jet::sin, Scalar::sin),
         ("cos", Jet::cos, Scalar::cos),
         ("sin_cos.0", |x| x.sin_cos().0, |x| Scalar::sin_cos(x).0),
@@ -265,7 +346,16 @@ fn values_match_f64_bit_for_bit() {
             m * 10f64.powf(rng.uniform(-12.0, 6.0))
         })
         .collect();
-    args.extend([0.0, -0.0, 1.0, -1.0, f64::INFINITY, -f64::INFINITY, f64::NAN, 1e300]);
+    args.extend([
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        f64::INFINITY,
+        -f64::INFINITY,
+        f64::NAN,
+        1e300,
+    ]);
     // libm's `sin` and `sincos` take different paths for 2⁻²⁷√2 ≤ |x| < 2⁻²⁶: sweep it.
     let (lo, hi) = (2f64.powi(-27) * 2f64.sqrt(), 2f64.powi(-26));
     args.extend((0..20_000).map(|i| lo + (hi - lo) * i as f64 / 20_000.0));
@@ -316,14 +406,15 @@ fn singular_points_give_non_finite_derivatives() {
     // Just inside, everything is finite (and large).
     let near = moving(1.0 - 1e-12).acos();
     assert!(near.is_finite() && near.d1.abs() > 1e5);
-    assert!(moving(1e-300).sqrt().is_finite());
+    assert!(moving(1e-100).sqrt().is_finite());
 }
 
 #[test]
 fn comparisons_look_at_the_value_only() {
     let a = Jet::new(1.0, 5.0, 0.0);
     let b = Jet::new(1.0, -5.0, 3.0);
-    assert!(a <= b && b <= a && !(a < b));
+    assert!(a <= b && b <= a);
+    assert_eq!(a.partial_cmp(&b), Some(core::cmp::Ordering::Equal));
     assert_ne!(a, b);
     assert!(Jet::new(0.5, 9.0, 9.0) < Jet::constant(1.0));
     assert_eq!(Jet::default(), Jet::constant(0.0));

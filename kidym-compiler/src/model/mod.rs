@@ -14,6 +14,7 @@ pub mod schema;
 mod source;
 mod validate;
 mod validate_elements;
+mod validate_ik;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use expr::{Expr, ExprKind, Symbol};
@@ -46,6 +47,67 @@ pub struct Model {
     pub rotors: Vec<Rotor>,
     /// Given forces and moments on bodies.
     pub forces: Vec<Force>,
+    /// `[ik]` and `[configurations]`, if the model asks for inverse kinematics.
+    pub ik: Option<IkSpec>,
+}
+
+/// What `[ik]` and `[configurations]` ask for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkSpec {
+    /// The tool body: its frame's pose is the input.
+    pub tool: usize,
+    /// Three points fixed in the tool (indices into `points`), for the three-point input.
+    pub points: Option<[usize; 3]>,
+    /// Largest miss of the wrist axes that Newton refinement may repair, m.
+    pub tolerance: f64,
+    /// Largest disagreement of three given points with the rigid tool, m.
+    pub point_tolerance: f64,
+    /// Newton iterations at most.
+    pub max_iterations: usize,
+    /// The configurations to generate, in order.
+    pub configurations: Vec<Configuration>,
+    /// Span of `solver = ...`, for messages about the robot's geometry.
+    pub span: std::ops::Range<usize>,
+}
+
+/// One configuration: the three signs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Configuration {
+    /// Its name (`lun`, `upper`, ...).
+    pub name: String,
+    /// Shoulder side; `None`: the side of the zero pose.
+    pub shoulder: Option<Shoulder>,
+    /// Elbow side.
+    pub elbow: Elbow,
+    /// Wrist branch.
+    pub wrist: Wrist,
+}
+
+/// The shoulder sign: on which side of the arm's reach direction the shoulder offset lies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shoulder {
+    /// Offset to the left of the reach (RTB's `l`).
+    Left,
+    /// Offset to the right of the reach (RTB's `r`).
+    Right,
+}
+
+/// The elbow sign: on which side of the shoulder–wrist line the elbow lies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Elbow {
+    /// Above the line (RTB's `u`).
+    Up,
+    /// Below it (RTB's `d`).
+    Down,
+}
+
+/// The wrist branch: the sign of the middle wrist angle from its aligned value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Wrist {
+    /// Middle wrist angle in (−π, 0) from alignment (RTB's `n`).
+    NoFlip,
+    /// Middle wrist angle in (0, π) from alignment (RTB's `f`).
+    Flip,
 }
 
 /// A coordinate and the joint it drives.

@@ -72,6 +72,41 @@ pub struct RawFile {
     /// `[[element]]`
     #[serde(default, rename = "element")]
     pub elements: Vec<Spanned<RawElement>>,
+    /// `[ik]`
+    pub ik: Option<Spanned<RawIk>>,
+    /// `[configurations]`, in file order.
+    #[serde(default)]
+    pub configurations: IndexMap<Str, Spanned<RawConfiguration>>,
+}
+
+/// `[ik]`: how inverse kinematics is derived.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawIk {
+    /// The solver: `spherical-wrist`.
+    pub solver: Str,
+    /// The body whose pose is the input (default: the last body).
+    pub tool: Option<Str>,
+    /// Three named points fixed in the tool, for the three-point input.
+    pub points: Option<Spanned<Vec<Str>>>,
+    /// Largest miss of the wrist axes solved by Newton refinement, m.
+    pub tolerance: Option<Num>,
+    /// Largest disagreement of three given points with the rigid tool, m.
+    pub point_tolerance: Option<Num>,
+    /// Newton iterations at most.
+    pub max_iterations: Option<Spanned<i64>>,
+}
+
+/// An entry of `[configurations]`: the signs that select one solution.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawConfiguration {
+    /// `left` or `right`.
+    pub shoulder: Option<Str>,
+    /// `up` or `down`.
+    pub elbow: Option<Str>,
+    /// `noflip` or `flip`.
+    pub wrist: Option<Str>,
 }
 
 /// `[model]`

@@ -206,6 +206,7 @@ impl<'a> Ctx<'a> {
             frictions: Vec::new(),
             rotors: Vec::new(),
             forces: Vec::new(),
+            ik: None,
         };
         model.parameters = raw
             .parameters
@@ -218,6 +219,7 @@ impl<'a> Ctx<'a> {
             .collect();
         self.elements(raw, &mut model);
         self.limits(raw, &mut model);
+        model.ik = self.ik(raw, &model);
         joints_found.then_some(model)
     }
 
