@@ -15,6 +15,12 @@ pub enum ArgGroup {
     Rates,
     /// Their accelerations `q̈`.
     Accelerations,
+    /// A tool pose `x, y, z, qw, qx, qy, qz`.
+    Pose,
+    /// A previous joint vector (IK: the free wrist angle at the singularity, the turn).
+    Hint,
+    /// Three points of the tool, absolute frame.
+    Points,
 }
 
 impl ArgGroup {
@@ -25,6 +31,9 @@ impl ArgGroup {
             ArgGroup::Coordinates => "q",
             ArgGroup::Rates => "qd",
             ArgGroup::Accelerations => "qdd",
+            ArgGroup::Pose => "pose",
+            ArgGroup::Hint => "hint",
+            ArgGroup::Points => "points",
         }
     }
 }
@@ -44,13 +53,29 @@ pub enum Shape {
     Points(usize),
     /// `[Twist<S>; n]` (6 numbers each).
     Twists(usize),
+    /// `[[S; n]; 6]`: a geometric Jacobian (rows: linear, then angular velocity).
+    Jacobian(usize),
+    /// `Result<[S; 6], IkError>` from six angles and six margins; `refine`: then Newton.
+    Ik {
+        /// Whether the analytic solution is refined by Newton's method.
+        refine: bool,
+    },
+    /// `[Result<[S; 6], IkError>; n]`, every configuration.
+    IkAll {
+        /// How many configurations.
+        n: usize,
+        /// Whether the analytic solutions are refined by Newton's method.
+        refine: bool,
+    },
+    /// `Result<Pose<S>, IkError>` from a pose and two margins.
+    PointsPose,
 }
 
 /// One generated function: its signature, documentation and program.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Function {
     /// Its name in the generated module.
-    pub name: &'static str,
+    pub name: String,
     /// Its documentation.
     pub doc: String,
     /// Its inputs, in order.
@@ -77,6 +102,8 @@ pub struct Compiled {
     pub source: String,
     /// The index of the tool body (the last body), whose pose `forward_kinematics` returns.
     pub tool: usize,
+    /// The inverse kinematics, if the model has `[ik]`.
+    pub ik: Option<crate::ik::Ik>,
     /// The functions, in the order they are emitted.
     pub functions: Vec<Function>,
 }
@@ -125,7 +152,7 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
     let nb = model.bodies.len();
     let np = model.points.len();
     let dof = model.dof();
-    let tool = nb.saturating_sub(1);
+    let tool = model.ik.as_ref().map_or(nb.saturating_sub(1), |ik| ik.tool);
     let mut m = Mechanics::new(&model);
     let mut out: Vec<Derived> = Vec::new();
     use ArgGroup::*;
@@ -219,6 +246,7 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
                 Coordinates => m.q_vars(),
                 Rates => m.qd_vars(),
                 Accelerations => m.qdd_vars(),
+                Pose | Hint | Points => unreachable!("mechanics functions take states"),
             })
             .collect();
         let program = m.g.lower(name, &inputs, &outputs).map_err(|e| {
@@ -229,18 +257,26 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
             .help("this is a bug in kidym; please report it with the model file")
         })?;
         functions.push(Function {
-            name,
+            name: name.to_string(),
             doc,
             args,
             shape,
             program,
         });
     }
+    let ik = match crate::ik::derive_functions(&model, &m.tree)? {
+        Some((ik, f)) => {
+            functions.extend(f);
+            Some(ik)
+        }
+        None => None,
+    };
     drop(m);
     Ok(Compiled {
         model,
         source: source.to_string(),
         tool,
+        ik,
         functions,
     })
 }

@@ -372,4 +372,12 @@ impl Scalar for Jet {
             Jet::new(y, y * g.d1, y * (g.d1 * g.d1 + g.d2))
         }
     }
+    #[inline]
+    fn rate_magnitude(self) -> f64 {
+        if self.d1.is_finite() && self.d2.is_finite() {
+            self.d1.abs().max(self.d2.abs())
+        } else {
+            f64::INFINITY
+        }
+    }
 }

@@ -16,6 +16,7 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod ik;
 mod jet;
 mod model;
 mod pose;

@@ -64,6 +64,15 @@ pub trait Scalar:
     fn sign(self) -> Self;
     /// `self` raised to a real power.
     fn powf(self, e: Self) -> Self;
+    /// The largest magnitude among the time derivatives the number carries (0 for `f64`),
+    /// or infinity if one is not finite: how callers notice rates blowing up.
+    fn rate_magnitude(self) -> f64 {
+        0.0
+    }
+    /// The number with its value moved by `c` and its derivatives kept.
+    fn shifted(self, c: f64) -> Self {
+        self + c
+    }
 }
 
 /// The math functions of `f64`: the `libm` crate's, with and without `std`, so that a

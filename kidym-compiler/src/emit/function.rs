@@ -6,34 +6,67 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashSet;
 
-/// The tokens of one function; `runtime` is the path of the runtime crate
-/// (`::kidym::runtime`).
-pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> TokenStream {
+/// What a function's tokens depend on besides the function itself.
+pub struct Context<'a> {
+    /// The path of the runtime crate (`::kidym::runtime`).
+    pub runtime: &'a TokenStream,
+    /// Degrees of freedom.
+    pub dof: usize,
+    /// The coordinate whose previous value is the IK hint (joint 4).
+    pub hint_index: usize,
+}
+
+/// The tokens of one function.
+pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
+    let runtime = cx.runtime;
     let names = Names::new(&f.program);
     let name = format_ident!("{}", f.name);
     let doc = format!(" {}", f.doc);
-    let dof = Literal::usize_unsuffixed(coordinates.len());
+    let dof = Literal::usize_unsuffixed(cx.dof);
     let mut params = Vec::new();
     let mut arrays = Vec::new();
     let mut patterns = Vec::new();
+    let mut inputs = f.program.inputs.iter().map(|n| ident(n));
+    let mut take = |n: usize| -> Vec<Ident> { inputs.by_ref().take(n).collect() };
     for group in &f.args {
         let arg = format_ident!("{}", group.name());
         match group {
-            ArgGroup::Time => params.push(quote!(#arg: S)),
-            _ => {
+            ArgGroup::Time => {
+                let t = take(1);
+                params.push(quote!(#arg: S));
+                patterns.push(quote!(#(#t)*));
+                arrays.push(quote!(#arg));
+            }
+            ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => {
+                let idents = take(cx.dof);
                 params.push(quote!(#arg: &[S; #dof]));
-                let suffix = match group {
-                    ArgGroup::Rates => "_v",
-                    ArgGroup::Accelerations => "_a",
-                    _ => "",
-                };
-                let idents = coordinates.iter().map(|c| ident(&format!("{c}{suffix}")));
                 patterns.push(quote!([#(#idents),*]));
+                arrays.push(quote!(*#arg));
+            }
+            ArgGroup::Pose => {
+                let (p, o) = (take(3), take(4));
+                params.push(quote!(#arg: &#runtime::Pose<S>));
+                patterns.push(quote!([#(#p),*]));
+                patterns.push(quote!([#(#o),*]));
+                arrays.push(quote!(#arg.position));
+                arrays.push(quote!(#arg.orientation));
+            }
+            ArgGroup::Hint => {
+                let h = take(1);
+                let i = Literal::usize_unsuffixed(cx.hint_index);
+                params.push(quote!(#arg: &[f64; #dof]));
+                patterns.push(quote!(#(#h)*));
+                arrays.push(quote!(S::cst(#arg[#i])));
+            }
+            ArgGroup::Points => {
+                let (a, b, c) = (take(3), take(3), take(3));
+                params.push(quote!(#arg: &[[S; 3]; 3]));
+                patterns.push(quote!([[#(#a),*], [#(#b),*], [#(#c),*]]));
                 arrays.push(quote!(*#arg));
             }
         }
     }
-    // All arrays are destructured in one statement, so no coordinate name can shadow an
+    // All arguments are destructured in one statement, so no input name can shadow an
     // argument before it is read.
     let destructure = match patterns.len() {
         0 => quote!(),
@@ -81,6 +114,29 @@ pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> 
             let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Twist<S>; #n]), quote!([#(#items),*]))
         }
+        Shape::Jacobian(n) => {
+            let rows = outs.chunks(n).map(|c| quote!([#(#c),*]));
+            let n = Literal::usize_unsuffixed(n);
+            (quote!([[S; #n]; 6]), quote!([#(#rows),*]))
+        }
+        Shape::Ik { refine } => {
+            let finish = ik_finish(runtime, &outs, refine);
+            (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
+        }
+        Shape::IkAll { n, refine } => {
+            let items = outs
+                .chunks(runtime_ik_raw())
+                .map(|c| ik_finish(runtime, c, refine));
+            let n = Literal::usize_unsuffixed(n);
+            (
+                quote!([Result<[S; 6], #runtime::ik::IkError>; #n]),
+                quote!([#(#items),*]),
+            )
+        }
+        Shape::PointsPose => (
+            quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
+            quote!(#runtime::ik::pose_from_points(&[#(#outs),*], POINT_TOLERANCE)),
+        ),
     };
     quote! {
         #[doc = #doc]
@@ -90,6 +146,21 @@ pub fn function(f: &Function, coordinates: &[String], runtime: &TokenStream) -> 
             #(#body)*
             #value
         }
+    }
+}
+
+/// How many outputs one configuration's IK program has (`kidym_runtime::ik::RAW`).
+fn runtime_ik_raw() -> usize {
+    kidym_runtime::ik::RAW
+}
+
+/// `finish` (and Newton refinement) of one configuration's raw outputs.
+fn ik_finish(runtime: &TokenStream, raw: &[TokenStream], refine: bool) -> TokenStream {
+    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, hint));
+    if refine {
+        quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS).map(|(q, _)| q)))
+    } else {
+        finish
     }
 }
 

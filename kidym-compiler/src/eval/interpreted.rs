@@ -1,6 +1,8 @@
 //! A compiled model run by the interpreter, behind the runtime's `Model` trait.
 
-use crate::compile::{Compiled, Function};
+use crate::compile::{ArgGroup, Compiled, Function};
+use kidym_runtime::ik::{self, IkError};
+use kidym_runtime::{Pose, Scalar};
 use std::cell::RefCell;
 
 /// A compiled model evaluated by the interpreter.
@@ -42,17 +44,43 @@ impl Interpreted {
     }
 
     fn run(&self, f: &Function, args: &[&[f64]], out: &mut [f64]) {
-        let dof = self.compiled.model.dof();
         let mut scratch = self.scratch.borrow_mut();
         let (inputs, slots) = &mut *scratch;
+        self.gather(f, args, inputs);
+        super::run(&f.program, inputs, slots, out);
+    }
+
+    /// The program inputs of `f` from its argument groups.
+    fn gather<S: Scalar>(&self, f: &Function, args: &[&[S]], inputs: &mut Vec<S>) {
+        let dof = self.compiled.model.dof();
         inputs.clear();
         for (group, a) in f.args.iter().zip(args) {
             match group {
-                crate::ArgGroup::Time => inputs.push(a[0]),
-                _ => inputs.extend_from_slice(&a[..dof]),
+                ArgGroup::Time => inputs.push(a[0]),
+                ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => {
+                    inputs.extend_from_slice(&a[..dof])
+                }
+                ArgGroup::Pose => inputs.extend_from_slice(&a[..7]),
+                ArgGroup::Hint => inputs.push(
+                    a[self
+                        .compiled
+                        .ik
+                        .as_ref()
+                        .map_or(0, |ik| ik.arm.coordinates[3])],
+                ),
+                ArgGroup::Points => inputs.extend_from_slice(&a[..9]),
             }
         }
-        super::run(&f.program, inputs, slots, out);
+    }
+
+    /// Runs `name` on numbers of any scalar type.
+    fn run_generic<S: Scalar>(&self, name: &str, args: &[&[S]]) -> Option<Vec<S>> {
+        let f = self.compiled.function(name)?;
+        let mut inputs = Vec::new();
+        self.gather(f, args, &mut inputs);
+        let mut out = vec![S::cst(0.0); f.program.outputs.len()];
+        super::run(&f.program, &inputs, &mut Vec::new(), &mut out);
+        Some(out)
     }
 
     fn scalar(&self, name: &str, args: &[&[f64]]) -> f64 {
@@ -63,6 +91,91 @@ impl Interpreted {
         let mut out = [0.0];
         self.run(f, args, &mut out);
         out[0]
+    }
+}
+
+// # Inverse kinematics
+impl Interpreted {
+    /// The configurations' names, if the model has `[ik]`.
+    pub fn configurations(&self) -> &[String] {
+        self.compiled.ik.as_ref().map_or(&[], |ik| &ik.names)
+    }
+
+    /// Inverse kinematics of configuration number `config` (as the generated `ik_<name>`);
+    /// `None` if the model has no such configuration.
+    pub fn ik<S: Scalar>(
+        &self,
+        config: usize,
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Option<Result<[S; 6], IkError>> {
+        let name = format!("ik_{}", self.configurations().get(config)?);
+        let hint_s = hint.map(S::cst);
+        let raw = self.run_generic(&name, &[&pose.to_array(), &hint_s])?;
+        Some(self.finish(&raw, pose, hint))
+    }
+
+    /// Inverse kinematics of every configuration at once (as the generated `ik_all`).
+    pub fn ik_all<S: Scalar>(
+        &self,
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Option<Vec<Result<[S; 6], IkError>>> {
+        let hint_s = hint.map(S::cst);
+        let raw = self.run_generic("ik_all", &[&pose.to_array(), &hint_s])?;
+        Some(
+            raw.chunks(ik::RAW)
+                .map(|c| self.finish(c, pose, hint))
+                .collect(),
+        )
+    }
+
+    /// The tool's pose from three of its points (as the generated `tool_pose_from_points`).
+    pub fn tool_pose_from_points<S: Scalar>(
+        &self,
+        points: &[[S; 3]; 3],
+    ) -> Option<Result<Pose<S>, IkError>> {
+        let flat: Vec<S> = points.iter().flatten().copied().collect();
+        let raw = self.run_generic("tool_pose_from_points", &[&flat])?;
+        let tol = self
+            .compiled
+            .model
+            .ik
+            .as_ref()
+            .map_or(1e-6, |s| s.point_tolerance);
+        Some(ik::pose_from_points(&<[S; 9]>::try_from(raw).ok()?, tol))
+    }
+
+    fn finish<S: Scalar>(
+        &self,
+        raw: &[S],
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Result<[S; 6], IkError> {
+        let m = &self.compiled.model;
+        let ranges: [Option<(f64, f64)>; 6] =
+            std::array::from_fn(|i| m.coordinates.get(i).and_then(|c| c.range));
+        let raw: [S; ik::RAW] = std::array::from_fn(|i| raw[i]);
+        let q = ik::finish(&raw, &ranges, hint)?;
+        let Some(spec) = self.compiled.ik.as_ref().filter(|ik| ik.refine) else {
+            return Ok(q);
+        };
+        let _ = spec;
+        let iterations = m.ik.as_ref().map_or(30, |s| s.max_iterations);
+        let fk = |q: &[S; 6]| {
+            let p = self
+                .run_generic("forward_kinematics", &[&q[..]])
+                .unwrap_or_default();
+            Pose {
+                position: [p[0], p[1], p[2]],
+                orientation: [p[3], p[4], p[5], p[6]],
+            }
+        };
+        let jac = |q: &[S; 6]| {
+            let j = self.run_generic("jacobian", &[&q[..]]).unwrap_or_default();
+            std::array::from_fn(|r| std::array::from_fn(|c| j[6 * r + c]))
+        };
+        ik::refine(q, pose, fk, jac, iterations).map(|(q, _)| q)
     }
 }
 

@@ -1,1 +1,196 @@
-//! placeholder
+//! Analytic inverse kinematics, derived from the model: one closed-form function per
+//! configuration.
+//!
+//! - [`geometry`]: which arms the spherical-wrist solver fits, and their constants;
+//! - [`subproblems`]: the geometric subproblems, symbolically;
+//! - [`derive`]: the solution chain for one configuration (three root signs);
+//! - [`configs`]: what the signs are called (shoulder, elbow, wrist);
+//! - [`points`]: the tool pose from three of its points; matrix → quaternion.
+//!
+//! [`derive_functions`] produces the programs the back ends emit: `ik_<configuration>` for
+//! each configuration, `ik_all` computing every configuration at once (sharing what they
+//! share), and `tool_pose_from_points` when `[ik] points` are given.
+
+pub mod configs;
+pub mod derive;
+pub mod geometry;
+pub mod points;
+pub mod subproblems;
+
+use crate::compile::{ArgGroup, Function, Shape};
+use crate::mech::spatial::V3;
+use crate::mech::tree::JointTree;
+use crate::model::{Diagnostic, Elbow, Model, Shoulder, Wrist};
+use crate::sym::{ExprId, Graph, VarId};
+use derive::{Signs, solve};
+use geometry::Arm;
+
+/// The IK of a model: its programs and what the runtime needs to finish them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ik {
+    /// The arm's constants.
+    pub arm: Arm,
+    /// Names of the configurations, in order.
+    pub names: Vec<String>,
+    /// Root signs of each configuration.
+    pub signs: Vec<Signs>,
+    /// Whether solutions are refined by Newton's method (the wrist axes miss slightly).
+    pub refine: bool,
+}
+
+/// The input names of the pose-based programs.
+const POSE: [&str; 7] = ["x", "y", "z", "qw", "qx", "qy", "qz"];
+/// The name of the free-angle hint input (joint 4's angle at the wrist singularity).
+pub const HINT: &str = "hint4";
+
+/// Derives the IK functions of a model with `[ik]`.
+pub fn derive_functions(
+    model: &Model,
+    tree: &JointTree,
+) -> Result<Option<(Ik, Vec<Function>)>, Diagnostic> {
+    let Some(spec) = &model.ik else {
+        return Ok(None);
+    };
+    let arm = Arm::new(model, tree, spec)?;
+    let map = configs::sign_map(&arm).map_err(|e| {
+        Diagnostic::new(
+            format!("cannot name the configurations: {e}"),
+            spec.span.clone(),
+        )
+        .help("this is a bug in kidym or a degenerate arm; please report the model")
+    })?;
+    // The zero pose's shoulder side, for configurations that leave it open.
+    let zero_side = configs::classify(&arm, &[0.0; 3])
+        .0
+        .unwrap_or(Shoulder::Right);
+    let mut names = Vec::new();
+    let mut signs = Vec::new();
+    for c in &spec.configurations {
+        let sh = c.shoulder.unwrap_or(zero_side);
+        let (s, e) = map[sh as usize][matches!(c.elbow, Elbow::Down) as usize];
+        let w = if c.wrist == Wrist::Flip { 1 } else { -1 };
+        names.push(c.name.clone());
+        signs.push(Signs {
+            shoulder: s,
+            elbow: e,
+            wrist: w,
+        });
+    }
+    let refine = arm.needs_refinement();
+    let mut functions = Vec::new();
+    // Pose input: x, y, z, qw, qx, qy, qz, then the hint.
+    let mut g = Graph::new();
+    let pv: Vec<ExprId> = POSE.iter().map(|n| g.var(n)).collect();
+    let hint_q = g.var(HINT);
+    let hint = g.scale(arm.scale[3], hint_q);
+    let rt = derive::quaternion_matrix(&mut g, [pv[3], pv[4], pv[5], pv[6]]);
+    let pt: V3 = [pv[0], pv[1], pv[2]];
+    let inputs: Vec<VarId> = POSE
+        .iter()
+        .chain([HINT].iter())
+        .map(|n| g.var_id(n).expect("declared"))
+        .collect();
+    let mut all = Vec::new();
+    for (name, s) in names.iter().zip(&signs) {
+        let sol = solve(&mut g, &arm, &rt, pt, hint, *s);
+        let outputs = raw_outputs(&arm, &sol);
+        all.extend_from_slice(&outputs);
+        let program = g
+            .lower(&format!("ik_{name}"), &inputs, &outputs)
+            .map_err(internal)?;
+        functions.push(Function {
+            name: format!("ik_{name}"),
+            doc: format!("Inverse kinematics of configuration `{name}`: the coordinates that put the tool body `{}` at `pose`, or why there are none. `hint` is the previous joint vector along a motion (or any guess): it fixes the free wrist angle at the wrist singularity and which turn of each angle is returned.", model.bodies[spec.tool].name),
+            args: vec![ArgGroup::Pose, ArgGroup::Hint],
+            shape: Shape::Ik { refine },
+            program,
+        });
+    }
+    let program = g.lower("ik_all", &inputs, &all).map_err(internal)?;
+    functions.push(Function {
+        name: "ik_all".into(),
+        doc: "Inverse kinematics of every configuration at once, in the order of `CONFIGURATIONS` (shared subexpressions computed once).".into(),
+        args: vec![ArgGroup::Pose, ArgGroup::Hint],
+        shape: Shape::IkAll { n: names.len(), refine },
+        program,
+    });
+    if let Some(pts) = spec.points {
+        let mut g = Graph::new();
+        let mut names_in = Vec::new();
+        let mut world = Vec::new();
+        for &p in &pts {
+            let n = &model.points[p].name;
+            let v: [ExprId; 3] = ["x", "y", "z"].map(|c| {
+                names_in.push(format!("{n}_{c}"));
+                g.var(&format!("{n}_{c}"))
+            });
+            world.push(v);
+        }
+        // The points' coordinates in the tool frame.
+        let tool_at = tree.bodies[spec.tool];
+        let body = pts.map(|p| {
+            let pt = &model.points[p];
+            let at = tree.bodies[pt.body];
+            // point in its node frame, then in the tool frame (same node, checked below)
+            let in_node = at.offset.apply(pt.at);
+            let inv = tool_at.offset;
+            let d = [
+                in_node[0] - inv.p[0],
+                in_node[1] - inv.p[1],
+                in_node[2] - inv.p[2],
+            ];
+            [0, 1, 2].map(|i| (0..3).map(|k| inv.r[k][i] * d[k]).sum::<f64>())
+        });
+        for &p in &pts {
+            if tree.bodies[model.points[p].body].node != tool_at.node {
+                return Err(Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it"));
+            }
+        }
+        let (r, p, status) = points::pose_from_points(&mut g, body, [world[0], world[1], world[2]]);
+        let q = points::matrix_quaternion(&mut g, &r);
+        let outputs = vec![
+            p[0], p[1], p[2], q[0], q[1], q[2], q[3], status[0], status[1],
+        ];
+        let inputs: Vec<VarId> = names_in
+            .iter()
+            .map(|n| g.var_id(n).expect("declared"))
+            .collect();
+        let program = g
+            .lower("tool_pose_from_points", &inputs, &outputs)
+            .map_err(internal)?;
+        let pn: Vec<&str> = pts.iter().map(|&p| model.points[p].name.as_str()).collect();
+        functions.push(Function {
+            name: "tool_pose_from_points".into(),
+            doc: format!("The tool's pose from the positions of its points {} (absolute frame), or why they cannot be the rigid tool's (collinear, or off by more than the point tolerance).", pn.join(", ")),
+            args: vec![ArgGroup::Points],
+            shape: Shape::PointsPose,
+            program,
+        });
+    }
+    Ok(Some((
+        Ik {
+            arm,
+            names,
+            signs,
+            refine,
+        },
+        functions,
+    )))
+}
+
+/// q in coordinate order, then the six margins.
+fn raw_outputs(arm: &Arm, sol: &derive::Solution) -> Vec<ExprId> {
+    let mut q = sol.q;
+    for (i, &c) in arm.coordinates.iter().enumerate() {
+        q[c] = sol.q[i];
+    }
+    q.iter().chain(sol.status.iter()).copied().collect()
+}
+
+fn internal(e: crate::sym::lower::MissingInput) -> Diagnostic {
+    Diagnostic::whole_file(format!(
+        "internal error: an IK program depends on `{}`",
+        e.0
+    ))
+    .help("this is a bug in kidym; please report it with the model file")
+}

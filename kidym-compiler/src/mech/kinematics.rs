@@ -101,3 +101,36 @@ impl Mechanics<'_> {
             .collect()
     }
 }
+
+impl Mechanics<'_> {
+    /// Geometric Jacobian of body `b`'s frame: six rows (linear velocity of the origin, then
+    /// angular velocity, absolute frame), one column per coordinate.
+    pub fn tool_jacobian(&mut self, b: usize) -> [Vec<ExprId>; 6] {
+        let at = self.tree.bodies[b];
+        let (_, p, _) = self.attachment_frame(at);
+        let dof = self.model.dof();
+        let zero = self.g.zero();
+        let mut rows: [Vec<ExprId>; 6] = std::array::from_fn(|_| vec![zero; dof]);
+        let mut k = at.node;
+        while let Some(node) = k {
+            let n = self.tree.nodes[node].clone();
+            let (r, o, _) = self.world_frame(node);
+            let g = &mut self.g;
+            let axis = n.axis.map(|x| x * n.scale);
+            let u = spatial::mv_const(g, &r, axis);
+            let col = match n.kind {
+                crate::model::JointKind::Revolute => {
+                    let d = spatial::vsub(g, p, o);
+                    let v = spatial::cross(g, u, d);
+                    [v[0], v[1], v[2], u[0], u[1], u[2]]
+                }
+                crate::model::JointKind::Prismatic => [u[0], u[1], u[2], zero, zero, zero],
+            };
+            for (row, x) in rows.iter_mut().zip(col) {
+                row[n.coordinate] = x;
+            }
+            k = n.parent;
+        }
+        rows
+    }
+}

@@ -1,0 +1,217 @@
+//! Naming configurations: which root signs are "left", "up", "flip".
+//!
+//! The names mean, for any arm of the family (and, for the PUMA 560, exactly what the
+//! Robotics Toolbox's letters mean in `ikine_a`):
+//!
+//! - **shoulder** `right` / `left`: looking along the arm's reach (from axis 1 toward the
+//!   wrist point, across "up"), the shoulder offset — the wrist point's distance from
+//!   axis 1 along axis 2 — lies to the right / left. "Up" is axis 1, pointing against
+//!   gravity.
+//! - **elbow** `up` / `down`: the elbow (axis 3) lies above / below the line from the
+//!   shoulder (axis 2) to the wrist point, "above" measured in the arm's plane toward "up"
+//!   when the arm reaches forward, and turning with the arm (so it does not change when the
+//!   arm reaches over its top).
+//! - **wrist** `noflip` / `flip`: the middle wrist angle lies within (−π, 0) / (0, π) of
+//!   its value with axes 4 and 6 aligned.
+//!
+//! The wrist sign is the root sign of joint 5 by construction. The shoulder and elbow names
+//! are found at compile time: the roots are solved at several poses, classified by the
+//! definitions above, and the map is checked to be the same at all of them.
+
+use super::derive::{Signs, solve};
+use super::geometry::Arm;
+use crate::eval;
+use crate::mech::spatial::{self, Iso};
+use crate::model::{Elbow, Shoulder};
+use crate::sym::Graph;
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    a.map(|x| x * s)
+}
+
+/// Frames of the six joints (after each joint) at the angles `theta` (chain order).
+pub fn joint_frames(arm: &Arm, theta: &[f64; 6]) -> [Iso; 6] {
+    let mut out = [Iso::IDENTITY; 6];
+    let mut f = Iso::IDENTITY;
+    for i in 0..6 {
+        f = f
+            .then(&arm.before[i])
+            .then(&Iso::rotation(arm.axis[i], theta[i]));
+        out[i] = f;
+    }
+    out
+}
+
+/// Shoulder and elbow names of an arm solution (angles of joints 1–3, chain order), or
+/// `None` where they are not defined (the wrist point on axis 1, no shoulder offset, the
+/// elbow straight).
+pub fn classify(arm: &Arm, theta: &[f64; 3]) -> (Option<Shoulder>, Option<Elbow>) {
+    let f = joint_frames(arm, &[theta[0], theta[1], theta[2], 0.0, 0.0, 0.0]);
+    let up = arm.up;
+    let o1 = f[0].p;
+    let a2 = f[1].rotate(arm.axis[1]);
+    let a3 = f[2].rotate(arm.axis[2]);
+    let w = f[2].apply(arm.w3);
+    let rel = sub(w, o1);
+    let horizontal = sub(rel, scale(up, dot(rel, up)));
+    let hn = dot(horizontal, horizontal).sqrt();
+    if hn < 1e-9 {
+        return (None, None);
+    }
+    let fwd = scale(horizontal, 1.0 / hn);
+    let right_dir = cross(fwd, up);
+    let lateral = dot(rel, a2);
+    let side = dot(right_dir, a2) * lateral;
+    let shoulder = if side.abs() < 1e-9 {
+        None
+    } else if side > 0.0 {
+        Some(Shoulder::Right)
+    } else {
+        Some(Shoulder::Left)
+    };
+    let n_right = if dot(a2, right_dir) >= 0.0 {
+        a2
+    } else {
+        scale(a2, -1.0)
+    };
+    let o2 = spatial_foot(f[1].p, a2, w);
+    let e = spatial_foot(f[2].p, a3, w);
+    let sw = sub(w, o2);
+    let up_side = dot(sub(e, o2), cross(n_right, sw));
+    let scale_len = dot(sw, sw).sqrt().max(1e-9);
+    let elbow = if up_side.abs() < 1e-9 * scale_len {
+        None
+    } else if up_side > 0.0 {
+        Some(Elbow::Up)
+    } else {
+        Some(Elbow::Down)
+    };
+    (shoulder, elbow)
+}
+
+/// The point of the line through `o` along the unit `a` in the plane through `w` normal to `a`.
+fn spatial_foot(o: [f64; 3], a: [f64; 3], w: [f64; 3]) -> [f64; 3] {
+    let t = dot(sub(w, o), a);
+    [o[0] + a[0] * t, o[1] + a[1] * t, o[2] + a[2] * t]
+}
+
+/// The root signs of joints 1 and 3 for each shoulder and elbow name, found by solving and
+/// classifying at several poses; `Err` if they do not agree (a bug or a degenerate arm).
+pub fn sign_map(arm: &Arm) -> Result<[[(i8, i8); 2]; 2], String> {
+    // The four arm solutions of a pose given as (R, p) inputs.
+    let mut g = Graph::new();
+    let names = [
+        "r00", "r01", "r02", "r10", "r11", "r12", "r20", "r21", "r22", "px", "py", "pz", "hint",
+    ];
+    let v: Vec<_> = names.iter().map(|n| g.var(n)).collect();
+    let rt = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+    let pt = [v[9], v[10], v[11]];
+    let mut outs = Vec::new();
+    let pairs = [(1, 1), (1, -1), (-1, 1), (-1, -1)];
+    for &(s, e) in &pairs {
+        let sol = solve(
+            &mut g,
+            arm,
+            &rt,
+            pt,
+            v[12],
+            Signs {
+                shoulder: s,
+                elbow: e,
+                wrist: 1,
+            },
+        );
+        outs.extend_from_slice(&sol.q[..3]);
+        outs.extend_from_slice(&sol.status[..2]);
+        outs.extend_from_slice(&sol.status[3..5]);
+    }
+    let inputs: Vec<_> = names
+        .iter()
+        .map(|n| g.var_id(n).expect("declared"))
+        .collect();
+    let program = g
+        .lower("classify", &inputs, &outs)
+        .map_err(|e| format!("internal: {}", e.0))?;
+    let mut map: [[Option<(i8, i8)>; 2]; 2] = [[None; 2]; 2];
+    let mut rng: u64 = 0x1234_5678;
+    let mut next = move || {
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((rng >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    let mut agreeing = 0;
+    for _ in 0..64 {
+        let theta = [0; 6].map(|_| 3.0 * next());
+        let f = joint_frames(arm, &theta);
+        let tool = f[5].then(&arm.tool);
+        let mut input: Vec<f64> = tool.r.iter().flatten().copied().collect();
+        input.extend_from_slice(&tool.p);
+        input.push(0.0);
+        let mut out = vec![0.0; outs.len()];
+        eval::run(&program, &input, &mut Vec::new(), &mut out);
+        let mut ok = true;
+        let mut found = Vec::new();
+        for (k, &(s, e)) in pairs.iter().enumerate() {
+            let o = &out[7 * k..7 * k + 7];
+            let usable = o[3] <= 1e-9 && o[4] <= 1e-9 && o[5] > 1e-3 && o[6] > 1e-3;
+            if !usable {
+                ok = false;
+                break;
+            }
+            // angles of the joints themselves (the scale maps coordinate to angle)
+            let th = [
+                o[0] * arm.scale[0],
+                o[1] * arm.scale[1],
+                o[2] * arm.scale[2],
+            ];
+            match classify(arm, &th) {
+                (Some(sh), Some(el)) => found.push((sh, el, s, e)),
+                _ => ok = false,
+            }
+        }
+        if !ok {
+            continue;
+        }
+        for (sh, el, s, e) in found {
+            let slot = &mut map[sh as usize][el as usize];
+            match slot {
+                None => *slot = Some((s, e)),
+                Some(prev) if *prev != (s, e) => {
+                    return Err(format!(
+                        "the shoulder/elbow names of the roots change between poses ({sh:?}, {el:?})"
+                    ));
+                }
+                _ => {}
+            }
+        }
+        agreeing += 1;
+        if agreeing >= 8 && map.iter().flatten().all(Option::is_some) {
+            break;
+        }
+    }
+    let _ = spatial::zero3;
+    let mut out = [[(0, 0); 2]; 2];
+    for s in 0..2 {
+        for e in 0..2 {
+            out[s][e] = map[s][e].ok_or_else(|| {
+                "could not tell the shoulder and elbow configurations apart at any test pose"
+                    .to_string()
+            })?;
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,241 @@
+//! The closed-form solution of one configuration, symbolically: tool pose → six angles.
+//!
+//! 1. The wrist point W from the tool pose and the wrist's offset in joint 6's frame.
+//! 2. Joint 1 (subproblem 4): W must lie at the arm plane's fixed offset along axis 2.
+//! 3. Joint 3 (subproblem 4): the distance from joint 2's frame to W fixes the elbow.
+//! 4. Joint 2 (subproblem 1): turn the elbow–wrist vector onto its target.
+//! 5. Joint 5 (subproblem 4): the angle between axes 4 and 6 that the orientation demands.
+//! 6. Joint 4 (subproblem 1): turn axis 6 onto its target about axis 4; at the wrist
+//!    singularity (axes 4 and 6 aligned) the free angle is the hint.
+//! 7. Joint 6 (subproblem 1 on the full orientation), so that the pose is met exactly even
+//!    next to the singularity.
+//!
+//! The three signs — shoulder, elbow, wrist — pick one root in steps 2, 3 and 5.
+
+use super::geometry::Arm;
+use super::subproblems::{Angle, TINY, circle_plane, circle_plane_with, circle_point};
+use crate::mech::spatial::{self, CM3, M3, V3};
+use crate::sym::{ExprId, Func, Graph};
+
+/// Where the wrist counts as singular: `sin²` of the angle between axes 4 and 6.
+pub const WRIST_SINGULAR: f64 = 1e-22;
+
+/// The signs of one configuration's roots (each ±1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Signs {
+    /// Root of joint 1.
+    pub shoulder: i8,
+    /// Root of joint 3.
+    pub elbow: i8,
+    /// Root of joint 5 (+1: from the aligned value by (0, π)).
+    pub wrist: i8,
+}
+
+/// The joint values and margins of one configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct Solution {
+    /// q1 … q6.
+    pub q: [ExprId; 6],
+    /// Shoulder excess (m), elbow excess (m), wrist excess (cosine), shoulder spread,
+    /// elbow spread, wrist spread (sin of the angle between axes 4 and 6).
+    pub status: [ExprId; 6],
+}
+
+fn transpose(c: &CM3) -> CM3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| c[j][i]))
+}
+
+fn cmv(c: &CM3, v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| (0..3).map(|k| c[i][k] * v[k]).sum())
+}
+
+fn cdot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|i| a[i] * b[i]).sum()
+}
+
+/// The rotation of joint `i` at the angle `a`, in the frame before it.
+fn joint_rotation(g: &mut Graph, arm: &Arm, i: usize, a: &Angle) -> M3 {
+    let rot = spatial::rotation(g, arm.axis[i], a.cos, a.sin);
+    spatial::cmm(g, &arm.before[i].r, &rot)
+}
+
+/// Solves one configuration for a tool pose `(rt, pt)` (absolute frame); `hint` is the
+/// angle of joint 4 to take at the wrist singularity.
+pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Signs) -> Solution {
+    let [c1, c2, c3, c4, c5, c6] = arm.before;
+    let [u1, u2, u3, u4, u5, u6] = arm.axis;
+    // 1. joint 6's frame and the wrist point
+    let r6 = spatial::mm_const_right(g, rt, &transpose(&arm.tool.r));
+    let off = spatial::mv_const(g, &r6, arm.tool.p);
+    let p6 = spatial::vsub(g, pt, off);
+    let w_off = spatial::mv_const(g, &r6, arm.w6);
+    let w = spatial::vadd(g, p6, w_off);
+    // 2. joint 1: (Rot(u1, θ1) a2) · w1 = d2 with a2 = axis 2 in joint 1's frame
+    let c1p = spatial::vconst(g, c1.p);
+    let rel = spatial::vsub(g, w, c1p);
+    let w1 = spatial::cmv(g, &transpose(&c1.r), rel);
+    let a2 = cmv(&c2.r, u2);
+    let d2 = cdot(a2, c2.p) + cdot(u2, c3.p) + cdot(cmv(&transpose(&c3.r), u2), arm.w3);
+    let a2v = spatial::vconst(g, a2);
+    let d2e = g.cst(d2);
+    let shoulder = circle_plane(g, w1, u1, a2v, d2e, f64::from(signs.shoulder));
+    let t1 = shoulder.angle;
+    // W in joint 1's frame, then in the frame before joint 2
+    let rot1 = spatial::rotation(g, u1, t1.cos, t1.sin);
+    let v = spatial::mtv(g, &rot1, w1);
+    let c2p = spatial::vconst(g, c2.p);
+    let v2 = spatial::vsub(g, v, c2p);
+    let x = spatial::cmv(g, &transpose(&c2.r), v2);
+    // 3. joint 3: |C3.p + C3.r Rot(u3, θ3) w3| = |x|
+    let x2 = spatial::dot(g, x, x);
+    let l = cdot(c3.p, c3.p) + cdot(arm.w3, arm.w3);
+    let lc = g.cst(-l);
+    let dd = g.add(x2, lc);
+    let d3 = g.scale(0.5, dd);
+    let h3 = spatial::vconst(g, cmv(&transpose(&c3.r), c3.p));
+    let p3 = spatial::vconst(g, arm.w3);
+    let elbow = circle_plane(g, h3, u3, p3, d3, f64::from(signs.elbow));
+    let t3 = elbow.angle;
+    // the elbow's reach in metres: |x| within [ρmin, ρmax]
+    let c0 = cdot(cmv(&transpose(&c3.r), c3.p), u3) * cdot(u3, arm.w3);
+    let r_el = g.const_value(elbow.radius).unwrap_or(0.0);
+    let rho_max = (l + 2.0 * (c0 + r_el)).max(0.0).sqrt();
+    let rho_min = (l + 2.0 * (c0 - r_el)).max(0.0).sqrt();
+    let xn = g.sqrt(x2);
+    let neg_max = g.cst(-rho_max);
+    let over = g.add(xn, neg_max);
+    let under_c = g.cst(rho_min);
+    let under = g.sub(under_c, xn);
+    let diff = g.sub(over, under);
+    let elbow_excess = g.select(diff, over, under);
+    // 4. joint 2: Rot(u2, θ2) y = x with y = C3.p + C3.r Rot(u3, θ3) w3
+    let rot3 = spatial::rotation(g, u3, t3.cos, t3.sin);
+    let rw = spatial::mv_const(g, &rot3, arm.w3);
+    let crw = spatial::cmv(g, &c3.r, rw);
+    let c3p = spatial::vconst(g, c3.p);
+    let y = spatial::vadd(g, c3p, crw);
+    let t2 = circle_point(g, u2, y, x).angle;
+    // 5. joint 5: the orientation of joint 3's frame, then the wrist's rotation M
+    let r1 = joint_rotation(g, arm, 0, &t1);
+    let r2 = joint_rotation(g, arm, 1, &t2);
+    let r3 = joint_rotation(g, arm, 2, &t3);
+    let r12 = spatial::mm(g, &r1, &r2);
+    let r3w = spatial::mm(g, &r12, &r3);
+    let r3t = [0, 1, 2].map(|i| [0, 1, 2].map(|j| r3w[j][i]));
+    let m = spatial::mm(g, &r3t, &r6);
+    let m_u6 = spatial::mv_const(g, &m, u6);
+    let a4 = cmv(&c4.r, u4);
+    let d5 = spatial::dot_const(g, a4, m_u6);
+    let h5 = spatial::vconst(g, cmv(&transpose(&c5.r), u4));
+    let p5 = spatial::vconst(g, cmv(&c6.r, u6));
+    // For a wrist whose axes 4–5 and 5–6 are orthogonal, S = sin(angle between axes 4 and
+    // 6) = |a4 × M u6|: exact next to the wrist singularity, where √(1 − d²) is not.
+    let (h5c, p5c) = (cmv(&transpose(&c5.r), u4), cmv(&c6.r, u6));
+    let orthogonal = cdot(h5c, u5).abs() < 1e-15 && cdot(u5, p5c).abs() < 1e-15;
+    let spread = orthogonal.then(|| {
+        let a4v = spatial::vconst(g, a4);
+        let x = spatial::cross(g, a4v, m_u6);
+        let x2 = spatial::dot(g, x, x);
+        g.sqrt(x2)
+    });
+    let wrist = circle_plane_with(g, h5, u5, p5, d5, f64::from(signs.wrist), spread);
+    let t5 = wrist.angle;
+    // 6. joint 4: Rot(u4, θ4) y4 = x4, y4 = C5.r Rot(u5, θ5) C6.r u6, x4 = C4.rᵀ M u6
+    let rot5 = spatial::rotation(g, u5, t5.cos, t5.sin);
+    let r5p = spatial::mv_const(g, &rot5, cmv(&c6.r, u6));
+    let y4 = spatial::cmv(g, &c5.r, r5p);
+    let x4 = spatial::cmv(g, &transpose(&c4.r), m_u6);
+    let turn4 = circle_point(g, u4, y4, x4);
+    let eps = g.cst(-WRIST_SINGULAR);
+    let regular = g.add(turn4.across, eps);
+    let (hs, hc) = (g.sin(hint), g.cos(hint));
+    let t4 = Angle {
+        theta: g.select(regular, turn4.angle.theta, hint),
+        cos: g.select(regular, turn4.angle.cos, hc),
+        sin: g.select(regular, turn4.angle.sin, hs),
+    };
+    // 7. joint 6 from the whole orientation: Rot(u6, θ6) v = (C4 Rot4 C5 Rot5 C6)ᵀ M v
+    let v6 = perpendicular(u6);
+    let mv6 = spatial::mv_const(g, &m, v6);
+    let s1 = spatial::cmv(g, &transpose(&c4.r), mv6);
+    let rot4 = spatial::rotation(g, u4, t4.cos, t4.sin);
+    let s2 = spatial::mtv(g, &rot4, s1);
+    let s3 = spatial::cmv(g, &transpose(&c5.r), s2);
+    let s4 = spatial::mtv(g, &rot5, s3);
+    let nv = spatial::cmv(g, &transpose(&c6.r), s4);
+    let v6e = spatial::vconst(g, v6);
+    let t6 = circle_point(g, u6, v6e, nv).angle;
+    let thetas = [t1.theta, t2.theta, t3.theta, t4.theta, t5.theta, t6.theta];
+    let q = [0, 1, 2, 3, 4, 5].map(|i| g.scale(arm.scale[i], thetas[i]));
+    let across = g.call(Func::Abs, turn4.across);
+    let wrist_spread = g.sqrt(across);
+    Solution {
+        q,
+        status: [
+            shoulder.excess,
+            elbow_excess,
+            wrist.excess,
+            shoulder.spread,
+            elbow.spread,
+            wrist_spread,
+        ],
+    }
+}
+
+/// A unit vector perpendicular to the unit vector `u`.
+fn perpendicular(u: [f64; 3]) -> [f64; 3] {
+    let e = if u[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let d = cdot(e, u);
+    let v = [e[0] - d * u[0], e[1] - d * u[1], e[2] - d * u[2]];
+    let n = cdot(v, v).sqrt();
+    v.map(|x| x / n)
+}
+
+/// The rotation matrix of a quaternion `[w, x, y, z]` (normalised on the way).
+pub fn quaternion_matrix(g: &mut Graph, q: [ExprId; 4]) -> M3 {
+    let [w, x, y, z] = q;
+    let sq = q.map(|c| g.mul(c, c));
+    let n2 = g.sum(sq);
+    let two = g.cst(2.0);
+    let s = g.guarded_div(two, n2, TINY);
+    let one = g.one();
+    let m = |g: &mut Graph, a: ExprId, b: ExprId| g.mul(a, b);
+    let (xy, xz, yz, wx, wy, wz) = (
+        m(g, x, y),
+        m(g, x, z),
+        m(g, y, z),
+        m(g, w, x),
+        m(g, w, y),
+        m(g, w, z),
+    );
+    let diag = |g: &mut Graph, a: ExprId, b: ExprId| {
+        let t = g.add(a, b);
+        let st = g.mul(s, t);
+        g.sub(one, st)
+    };
+    let off = |g: &mut Graph, a: ExprId, b: ExprId, plus: bool| {
+        let t = if plus { g.add(a, b) } else { g.sub(a, b) };
+        g.mul(s, t)
+    };
+    [
+        [
+            diag(g, sq[2], sq[3]),
+            off(g, xy, wz, false),
+            off(g, xz, wy, true),
+        ],
+        [
+            off(g, xy, wz, true),
+            diag(g, sq[1], sq[3]),
+            off(g, yz, wx, false),
+        ],
+        [
+            off(g, xz, wy, false),
+            off(g, yz, wx, true),
+            diag(g, sq[1], sq[2]),
+        ],
+    ]
+}

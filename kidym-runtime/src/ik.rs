@@ -1,0 +1,358 @@
+//! Inverse kinematics at run time: the status of a closed-form solution, angle ranges,
+//! Newton refinement, continuity along a motion.
+//!
+//! Generated IK functions (and the interpreter) compute the six angles of a configuration
+//! together with its margins in one straight-line program; [`finish`] turns them into a
+//! `Result`, so both back ends decide alike.
+
+use crate::{Pose, Scalar};
+use core::f64::consts::PI;
+use core::fmt;
+
+/// Where a configuration fails or becomes singular.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Boundary {
+    /// Joint 1: the wrist point is inside the cylinder of the shoulder offset about axis 1.
+    Shoulder,
+    /// Joint 3: the wrist point is too far from (or too near to) the shoulder.
+    Elbow,
+    /// Joint 5: the orientation asks for an angle between axes 4 and 6 the wrist lacks.
+    Wrist,
+}
+
+/// Why a configuration has no joint values for a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IkError {
+    /// The pose is out of reach at `boundary`, by `by` (m for shoulder and elbow, cosine
+    /// units for the wrist).
+    OutOfReach {
+        /// Which subproblem has no solution.
+        boundary: Boundary,
+        /// By how much.
+        by: f64,
+    },
+    /// The pose lies (within rounding) on a singular boundary where the joint rates are
+    /// unbounded: the values are defined but their rates are not.
+    Singular {
+        /// Which boundary.
+        boundary: Boundary,
+        /// The largest rate magnitude found (rad/s or rad/s², possibly infinite).
+        rate: f64,
+    },
+    /// The three given points disagree with the rigid tool by `by` m (largest mutual
+    /// distance error).
+    NotRigid {
+        /// The disagreement, m.
+        by: f64,
+    },
+    /// The three given points are (nearly) collinear: `sine` of the triangle's angle.
+    Collinear {
+        /// The sine of the angle at the first point.
+        sine: f64,
+    },
+    /// Newton refinement did not converge.
+    NoConvergence {
+        /// Iterations done.
+        iterations: u32,
+        /// Pose error at the end (m + rad).
+        residual: f64,
+    },
+}
+
+impl fmt::Display for Boundary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Boundary::Shoulder => "shoulder",
+            Boundary::Elbow => "elbow",
+            Boundary::Wrist => "wrist",
+        })
+    }
+}
+
+impl fmt::Display for IkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            IkError::OutOfReach {
+                boundary: Boundary::Wrist,
+                by,
+            } => write!(
+                f,
+                "out of reach: the wrist cannot turn so far (cosine short by {by:.3e})"
+            ),
+            IkError::OutOfReach { boundary, by } => {
+                write!(f, "out of reach at the {boundary} by {by:.3e} m")
+            }
+            IkError::Singular { boundary, rate } => write!(
+                f,
+                "singular at the {boundary}: rates unbounded ({rate:.3e})"
+            ),
+            IkError::NotRigid { by } => write!(
+                f,
+                "the three points disagree with the rigid tool by {by:.3e} m"
+            ),
+            IkError::Collinear { sine } => {
+                write!(f, "the three points are collinear (sine {sine:.3e})")
+            }
+            IkError::NoConvergence {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "Newton refinement did not converge: residual {residual:.3e} after {iterations} iterations"
+            ),
+        }
+    }
+}
+
+/// How many numbers a closed-form IK program returns: six angles and six margins.
+pub const RAW: usize = 12;
+
+/// A reach margin above this (m, or cosine units) is out of reach; below, on the boundary.
+pub const REACH_TOLERANCE: f64 = 1e-12;
+
+/// Rates above these (rad/s, rad/s²) are taken as a singularity blowing up.
+pub const MAX_RATE: [f64; 2] = [1e6, 1e12];
+
+/// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
+/// elbow, wrist excess; shoulder, elbow, wrist spread). Angles are moved by multiples of
+/// 2π into `ranges` where they fit, as near to `hint` as possible (so a motion stays
+/// continuous), else as near to `hint` as possible.
+pub fn finish<S: Scalar>(
+    raw: &[S; RAW],
+    ranges: &[Option<(f64, f64)>; 6],
+    hint: &[f64; 6],
+) -> Result<[S; 6], IkError> {
+    let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
+    for (k, b) in boundaries.iter().enumerate() {
+        let by = raw[6 + k].value();
+        if by > REACH_TOLERANCE || !by.is_finite() {
+            return Err(IkError::OutOfReach { boundary: *b, by });
+        }
+    }
+    let mut q = [raw[0]; 6];
+    for i in 0..6 {
+        let rate = raw[i].rate_magnitude();
+        if rate > MAX_RATE[0] {
+            // the boundary whose spread is smallest
+            let k = (0..3)
+                .min_by(|&a, &b| raw[9 + a].value().total_cmp(&raw[9 + b].value()))
+                .unwrap_or(0);
+            return Err(IkError::Singular {
+                boundary: boundaries[k],
+                rate,
+            });
+        }
+        q[i] = fit(raw[i], ranges[i], hint[i]);
+    }
+    Ok(q)
+}
+
+/// `x + 2πk` inside `range` and nearest to `near` (or nearest to `near` if none fits).
+pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
+    let v = x.value();
+    let k_near = ((near - v) / (2.0 * PI)).round_ties_even_no_std();
+    if let Some((lo, hi)) = range {
+        let k_lo = ((lo - v) / (2.0 * PI)).ceil_no_std();
+        let k_hi = ((hi - v) / (2.0 * PI)).floor_no_std();
+        if k_lo <= k_hi {
+            let k = k_near.clamp(k_lo, k_hi);
+            return x.shifted(2.0 * PI * k);
+        }
+    }
+    x.shifted(2.0 * PI * k_near)
+}
+
+/// Rounding without std (f64's `round`, `floor`, `ceil` are not in core).
+trait Round {
+    fn round_ties_even_no_std(self) -> f64;
+    fn floor_no_std(self) -> f64;
+    fn ceil_no_std(self) -> f64;
+}
+
+impl Round for f64 {
+    fn round_ties_even_no_std(self) -> f64 {
+        libm::rint(self)
+    }
+    fn floor_no_std(self) -> f64 {
+        libm::floor(self)
+    }
+    fn ceil_no_std(self) -> f64 {
+        libm::ceil(self)
+    }
+}
+
+/// The status of the three-point input: `raw` holds the pose (7) then the rigid-tool
+/// disagreement (m) and the sine of the triangle's angle.
+pub fn pose_from_points<S: Scalar>(raw: &[S; 9], tolerance: f64) -> Result<Pose<S>, IkError> {
+    let sine = raw[8].value();
+    if !(sine > 1e-6) {
+        return Err(IkError::Collinear { sine });
+    }
+    let by = raw[7].value();
+    if !(by <= tolerance) {
+        return Err(IkError::NotRigid { by });
+    }
+    Ok(Pose {
+        position: [raw[0], raw[1], raw[2]],
+        orientation: [raw[3], raw[4], raw[5], raw[6]],
+    })
+}
+
+/// What Newton refinement did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refinement {
+    /// Iterations done.
+    pub iterations: u32,
+    /// Pose error at the end (m + rad).
+    pub residual: f64,
+}
+
+/// Newton's method on the exact forward kinematics from `q` (the idealised analytic
+/// solution), until the pose error is below `1e-13` (m + rad): `fk` gives the tool pose,
+/// `jacobian` its geometric Jacobian (rows: linear then angular velocity, absolute frame).
+/// On jets, two more steps carry the derivatives to convergence too.
+pub fn refine<S: Scalar>(
+    mut q: [S; 6],
+    target: &Pose<S>,
+    fk: impl Fn(&[S; 6]) -> Pose<S>,
+    jacobian: impl Fn(&[S; 6]) -> [[S; 6]; 6],
+    max_iterations: usize,
+) -> Result<([S; 6], Refinement), IkError> {
+    let extra = if q[0].rate_magnitude() == 0.0 && target.position[0].rate_magnitude() == 0.0 {
+        0
+    } else {
+        2
+    };
+    let mut converged_at = None;
+    let mut residual = f64::INFINITY;
+    for it in 0..max_iterations + extra {
+        let e = pose_error(target, &fk(&q));
+        residual = e.iter().map(|x| x.value().abs()).sum();
+        if !residual.is_finite() {
+            break;
+        }
+        if converged_at.is_none() && residual < 1e-13 {
+            converged_at = Some(it);
+        }
+        if let Some(c) = converged_at {
+            if it >= c + extra {
+                return Ok((
+                    q,
+                    Refinement {
+                        iterations: it as u32,
+                        residual,
+                    },
+                ));
+            }
+        }
+        let Some(dq) = solve6(jacobian(&q), e) else {
+            break;
+        };
+        for i in 0..6 {
+            q[i] = q[i] + dq[i];
+        }
+    }
+    Err(IkError::NoConvergence {
+        iterations: max_iterations as u32,
+        residual,
+    })
+}
+
+/// `[p_t − p; log(R_t Rᵀ)]`: the twist that carries `pose` onto `target`.
+fn pose_error<S: Scalar>(target: &Pose<S>, pose: &Pose<S>) -> [S; 6] {
+    let rt = target.rotation();
+    let r = pose.rotation();
+    // A = R_t Rᵀ
+    let a = [0, 1, 2]
+        .map(|i| [0, 1, 2].map(|j| rt[i][0] * r[j][0] + rt[i][1] * r[j][1] + rt[i][2] * r[j][2]));
+    let v = [
+        (a[2][1] - a[1][2]) * 0.5,
+        (a[0][2] - a[2][0]) * 0.5,
+        (a[1][0] - a[0][1]) * 0.5,
+    ];
+    let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let c = (a[0][0] + a[1][1] + a[2][2] - 1.0) * 0.5;
+    let theta = s.atan2(c);
+    // θ / sin θ, smooth at 0
+    let k = if s.value() > 1e-8 {
+        theta / s
+    } else {
+        S::cst(1.0) + s * s * (1.0 / 6.0)
+    };
+    [
+        target.position[0] - pose.position[0],
+        target.position[1] - pose.position[1],
+        target.position[2] - pose.position[2],
+        v[0] * k,
+        v[1] * k,
+        v[2] * k,
+    ]
+}
+
+/// Solves `A x = b` by Gaussian elimination with partial pivoting (on values).
+pub fn solve6<S: Scalar>(mut a: [[S; 6]; 6], mut b: [S; 6]) -> Option<[S; 6]> {
+    for col in 0..6 {
+        let p = (col..6)
+            .max_by(|&i, &j| a[i][col].value().abs().total_cmp(&a[j][col].value().abs()))?;
+        if !(a[p][col].value().abs() > 1e-300) {
+            return None;
+        }
+        a.swap(col, p);
+        b.swap(col, p);
+        for row in col + 1..6 {
+            let f = a[row][col] / a[col][col];
+            for k in col..6 {
+                a[row][k] = a[row][k] - f * a[col][k];
+            }
+            b[row] = b[row] - f * b[col];
+        }
+    }
+    let mut x = b;
+    for row in (0..6).rev() {
+        let mut s = b[row];
+        for k in row + 1..6 {
+            s = s - a[row][k] * x[k];
+        }
+        x[row] = s / a[row][row];
+    }
+    Some(x)
+}
+
+/// `x + 2πk` nearest to `reference`: unwrapping an angle along a motion.
+pub fn unwrap_near(x: f64, reference: f64) -> f64 {
+    x + 2.0 * PI * libm::rint((reference - x) / (2.0 * PI))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_prefers_the_range_then_the_hint() {
+        assert!((fit(-3.0, Some((-0.5, 4.0)), 0.0) - (-3.0 + 2.0 * PI)).abs() < 1e-15);
+        assert_eq!(fit(1.0, Some((-4.0, 4.0)), 0.0), 1.0);
+        // a range wider than 2π: the representative nearest to the hint
+        assert!((fit(1.0, Some((-10.0, 10.0)), 6.0) - (1.0 + 2.0 * PI)).abs() < 1e-15);
+        assert!((unwrap_near(3.1, -3.1) - (3.1 - 2.0 * PI)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn solve6_solves() {
+        let mut a = [[0.0; 6]; 6];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = if i == j {
+                    4.0
+                } else {
+                    1.0 / (1.0 + (i + 2 * j) as f64)
+                };
+            }
+        }
+        let x = [1.0, -2.0, 3.0, 0.5, -0.25, 2.0];
+        let b = [0, 1, 2, 3, 4, 5].map(|i| (0..6).map(|j| a[i][j] * x[j]).sum());
+        let y = solve6(a, b).unwrap();
+        for i in 0..6 {
+            assert!((x[i] - y[i]).abs() < 1e-14);
+        }
+    }
+}
