@@ -114,18 +114,16 @@ pub const REACH_TOLERANCE: f64 = 1e-12;
 pub const MAX_RATE: [f64; 2] = [1e6, 1e12];
 
 /// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
-/// elbow, wrist excess; shoulder, elbow, wrist spread). Angles are moved by multiples of
-/// 2π into `ranges` where they fit, as near to `hint` as possible (so a motion stays
-/// continuous), else as near to `hint` as possible.
-pub fn finish<S: Scalar>(
-    raw: &[S; RAW],
-    ranges: &[Option<(f64, f64)>; 6],
-    hint: &[f64; 6],
-) -> Result<[S; 6], IkError> {
+/// elbow, wrist excess; shoulder, elbow, wrist spread). A margin above `reach_tolerance`
+/// ([`REACH_TOLERANCE`] for an exact wrist; more where Newton refinement will correct an
+/// idealised wrist) is out of reach. Angles are moved by multiples of 2π into `ranges`
+/// where they fit, as near to `hint` as possible (so a motion stays continuous), else as
+/// near to `hint` as possible.
+pub fn finish<S: Scalar>(raw: &[S; RAW], ranges: &[Option<(f64, f64)>; 6], hint: &[f64; 6], reach_tolerance: f64) -> Result<[S; 6], IkError> {
     let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     for (k, b) in boundaries.iter().enumerate() {
         let by = raw[6 + k].value();
-        if by > REACH_TOLERANCE || !by.is_finite() {
+        if by > reach_tolerance || !by.is_finite() {
             return Err(IkError::OutOfReach { boundary: *b, by });
         }
     }
@@ -316,6 +314,24 @@ pub fn solve6<S: Scalar>(mut a: [[S; 6]; 6], mut b: [S; 6]) -> Option<[S; 6]> {
         x[row] = s / a[row][row];
     }
     Some(x)
+}
+
+/// Among candidate joint vectors, the one nearest to `previous` once each angle is moved by
+/// whole turns toward it — how a motion stays continuous where branches meet (at the wrist
+/// singularity the path continues in the other wrist branch). Returns it unwrapped.
+pub fn nearest<S: Scalar>(previous: &[f64; 6], candidates: impl IntoIterator<Item = [S; 6]>) -> Option<[S; 6]> {
+    let mut best: Option<([S; 6], f64)> = None;
+    for c in candidates {
+        let u: [S; 6] = core::array::from_fn(|i| {
+            let v = c[i].value();
+            c[i].shifted(unwrap_near(v, previous[i]) - v)
+        });
+        let d: f64 = (0..6).map(|i| (u[i].value() - previous[i]).abs()).fold(0.0, f64::max);
+        if best.as_ref().is_none_or(|b| d < b.1) {
+            best = Some((u, d));
+        }
+    }
+    best.map(|b| b.0)
 }
 
 /// `x + 2πk` nearest to `reference`: unwrapping an angle along a motion.

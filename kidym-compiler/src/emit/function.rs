@@ -156,7 +156,7 @@ fn runtime_ik_raw() -> usize {
 
 /// `finish` (and Newton refinement) of one configuration's raw outputs.
 fn ik_finish(runtime: &TokenStream, raw: &[TokenStream], refine: bool) -> TokenStream {
-    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, hint));
+    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, hint, IK_REACH_TOLERANCE));
     if refine {
         quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS).map(|(q, _)| q)))
     } else {

@@ -58,6 +58,7 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
         let spec = m.ik.as_ref();
         let tol = float(spec.map_or(1e-6, |s| s.point_tolerance));
         let iters = Literal::usize_unsuffixed(spec.map_or(30, |s| s.max_iterations));
+        let reach = float(ik.reach_tolerance());
         quote! {
             /// The configurations of the inverse kinematics, in order.
             pub const CONFIGURATIONS: [&str; #n] = [#(#names),*];
@@ -65,6 +66,8 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             pub const POINT_TOLERANCE: f64 = #tol;
             /// Newton iterations at most, where solutions are refined.
             pub const MAX_ITERATIONS: usize = #iters;
+            /// Reach margin of the closed-form solution (m); above it a pose is out of reach.
+            pub const IK_REACH_TOLERANCE: f64 = #reach;
         }
     });
     let doc = format!(

@@ -38,6 +38,14 @@ pub struct Ik {
     pub refine: bool,
 }
 
+impl Ik {
+    /// The reach margin above which a pose is out of reach: rounding for an exact wrist;
+    /// ten times the wrist's miss where Newton refinement corrects the idealised wrist.
+    pub fn reach_tolerance(&self) -> f64 {
+        if self.refine { (10.0 * self.arm.miss).max(kidym_runtime::ik::REACH_TOLERANCE) } else { kidym_runtime::ik::REACH_TOLERANCE }
+    }
+}
+
 /// The input names of the pose-based programs.
 const POSE: [&str; 7] = ["x", "y", "z", "qw", "qx", "qy", "qz"];
 /// The name of the free-angle hint input (joint 4's angle at the wrist singularity).

@@ -2,6 +2,7 @@
 //! interpreter, without recompiling.
 
 mod check;
+mod ik;
 mod states;
 
 use clap::{Parser, Subcommand};
@@ -40,6 +41,15 @@ enum Command {
         #[arg(long)]
         body: Option<String>,
     },
+    /// Inverse kinematics: every configuration's coordinates for each pose of a CSV file.
+    Ik {
+        /// The model file (.toml), with an [ik] section.
+        model: PathBuf,
+        /// CSV with the tool pose (x,y,z,qw,qx,qy,qz) or the three tool points of
+        /// [ik] points (K_x,K_y,K_z,E_x,...); rows are a sequence along a motion.
+        #[arg(long)]
+        poses: PathBuf,
+    },
     /// Inverse dynamics: the drive values for each state of a CSV file.
     Dynamics {
         /// The model file (.toml).
@@ -65,6 +75,7 @@ fn main() -> ExitCode {
             body,
         } => states::fk(&model, &states, body.as_deref()),
         Command::Dynamics { model, states } => states::dynamics(&model, &states),
+        Command::Ik { model, poses } => ik::ik(&model, &poses),
     };
     match result {
         Ok(text) => {

@@ -6,12 +6,31 @@ use kidym::compiler::{ArgGroup, Compiled};
 use std::path::Path;
 
 /// The states of a CSV file: for each row, the values of the requested columns.
-struct States {
-    rows: Vec<Vec<f64>>,
+pub struct States {
+    /// One row per line after the header.
+    pub rows: Vec<Vec<f64>>,
 }
 
-/// Reads the named columns (any order, extra columns ignored) of a CSV file with a header.
+const STATES_HELP: &str = "give one column per coordinate named after it, and <name>_v, <name>_a for rates and accelerations";
+
+/// The column names of a CSV file's header.
+pub fn header(path: &Path) -> Result<Vec<String>, Failure> {
+    let file = path.display();
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| Failure(format!("error: cannot read `{file}`: {e}")))?;
+    let h = reader.headers().map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?;
+    Ok(h.iter().map(str::to_string).collect())
+}
+
 fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
+    read_columns(path, columns, STATES_HELP)
+}
+
+/// Reads the named columns (any order, extra columns ignored) of a CSV file with a header;
+/// `help` says what the columns should be if some are missing.
+pub fn read_columns(path: &Path, columns: &[String], help: &str) -> Result<States, Failure> {
     let file = path.display();
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
@@ -32,7 +51,7 @@ fn read_states(path: &Path, columns: &[String]) -> Result<States, Failure> {
     if !missing.is_empty() {
         let have: Vec<&str> = header.iter().collect();
         return Err(Failure(format!(
-            "error: `{file}` lacks the column{} {}\n  = note: its header is: {}\n  = help: give one column per coordinate named after it, and <name>_v, <name>_a for rates and accelerations",
+            "error: `{file}` lacks the column{} {}\n  = note: its header is: {}\n  = help: {help}",
             if missing.len() == 1 { "" } else { "s" },
             missing
                 .iter()
@@ -72,7 +91,7 @@ fn names(c: &Compiled, suffix: &str) -> Vec<String> {
 }
 
 /// Shortest text that reads back as the same f64.
-fn number(v: f64) -> String {
+pub fn number(v: f64) -> String {
     format!("{:?}", v + 0.0) // `+ 0.0` prints −0 as 0
 }
 
