@@ -1,0 +1,250 @@
+//! Inverse kinematics of the PUMA 560, all 8 configurations of one pose, in one run: the
+//! code `kidym::model!` generates (on `f64`, and on second-order jets for exact rates), the
+//! interpreter running the same instruction list, and the `rs-opw-kinematics` crate (OPW
+//! parameters for RTB's `Puma560()`, from `benches/ik_peers_notes.md`; `tests/ik_peers.rs`
+//! checks that its solutions and ours are the same).
+//!
+//! `cargo bench --bench ik` (add `-- --warm-up-time 1 --measurement-time 4` for a quicker
+//! run). One iteration solves one pose for all its configurations, so criterion's time per
+//! iteration is the time per pose.
+//!
+//! Every contender cycles through the same 64 reachable poses: forward kinematics of joint
+//! vectors drawn uniformly in `puma560::RANGES`. What each one measures:
+//!
+//! - `generated`: `puma560::ik_all` on `Pose<f64>`, 8 `Result`s on the stack.
+//! - `interpreter`: `Interpreted::ik_all` on `Pose<f64>`, as the CLI runs it (it assembles
+//!   the inputs and allocates its slots and result vectors on every call).
+//! - `rs_opw_kinematics`: `OPWKinematics::inverse`, **including** the conversion of our pose
+//!   (position + quaternion `[w, x, y, z]`) to its glam `Pose` (`Pose::from_parts`, which
+//!   normalises the quaternion), since a user of ours would have to do it. The crate checks
+//!   every candidate with its own forward kinematics, wraps and deduplicates, and returns a
+//!   `Vec` (one allocation). `rs_opw_kinematics_prepared` is the same call on poses
+//!   converted beforehand, to show what the conversion costs.
+//! - `generated_jets`: `puma560::ik_all` on `Pose<Jet>` (q, q̇, q̈ of all 8 configurations).
+//!   The pose jets come from forward kinematics on joint jets `q(t) = q0 + q̇0 t + q̈0 t²/2`
+//!   at t = 0 (a smooth joint motion through each of the 64 joint vectors), built outside
+//!   the timing.
+//!
+//! The group `puma560_ik_parts` times pieces of `generated` on their own (see [`parts`]).
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use kidym::compiler::eval::Interpreted;
+use kidym::runtime::{Jet, Pose};
+use rs_opw_kinematics::kinematic_traits::Kinematics as _;
+use std::hint::black_box;
+use std::path::Path;
+
+kidym::model!("models/puma560.toml");
+
+const N: usize = 64;
+
+/// RTB's `Puma560()` for rs-opw-kinematics (`benches/ik_peers_notes.md`).
+mod opw_puma {
+    use rs_opw_kinematics::glam::{DQuat, DVec3};
+    use rs_opw_kinematics::kinematic_traits::Pose;
+    use rs_opw_kinematics::kinematics_impl::OPWKinematics;
+    use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+    use std::f64::consts::FRAC_PI_2;
+
+    /// RTB's `Puma560()` (standard DH) as OPW parameters: the angles in and out are RTB's
+    /// (and our model's) q, the pose is link 6's DH frame; no base or tool transform.
+    pub fn solver() -> OPWKinematics {
+        OPWKinematics::new(Parameters {
+            a1: 0.0,            // shoulder axis 2 meets base axis 1
+            a2: 0.0203,         // RTB a3 (forearm axis offset from the elbow)
+            b: -0.15005,        // RTB d3 (shoulder offset; -y at q = 0)
+            c1: 26.45 * 0.0254, // RTB d1 (pedestal: shoulder height)
+            c2: 0.4318,         // RTB a2 (upper arm)
+            c3: 0.4318,         // RTB d4 (forearm, elbow to wrist centre)
+            c4: 0.0,            // RTB frame 6 is at the wrist centre
+            offsets: [0.0, -FRAC_PI_2, FRAC_PI_2, 0.0, 0.0, 0.0],
+            sign_corrections: [1, -1, -1, 1, -1, 1],
+            dof: 6,
+        })
+    }
+
+    /// Our pose (quaternion `[w, x, y, z]`) as the crate's (glam's `from_xyzw`: w last).
+    #[inline]
+    pub fn pose(p: &kidym::runtime::Pose<f64>) -> Pose {
+        let [w, x, y, z] = p.orientation;
+        Pose::from_parts(DVec3::from_array(p.position), DQuat::from_xyzw(x, y, z, w))
+    }
+}
+
+/// `N` joint vectors uniform in the joint ranges, with rates in [-2, 2] rad/s and
+/// accelerations in [-3, 3] rad/s².
+fn joint_jets() -> Vec<[Jet; 6]> {
+    let mut rng = common::Rng::new(0x1C_0560);
+    (0..N)
+        .map(|_| {
+            puma560::RANGES.map(|r| {
+                let (lo, hi) = r.unwrap();
+                let q = rng.range(lo, hi);
+                Jet::new(q, rng.range(-2.0, 2.0), rng.range(-3.0, 3.0))
+            })
+        })
+        .collect()
+}
+
+fn value(p: &Pose<Jet>) -> Pose<f64> {
+    Pose {
+        position: p.position.map(|x| x.v),
+        orientation: p.orientation.map(|x| x.v),
+    }
+}
+
+fn ik_all_8(c: &mut Criterion) {
+    let jet_poses: Vec<Pose<Jet>> = joint_jets()
+        .iter()
+        .map(puma560::forward_kinematics)
+        .collect();
+    let poses: Vec<Pose<f64>> = jet_poses.iter().map(value).collect();
+    let hint = [0.0; 6];
+    let interp = Interpreted::new(
+        kidym::compiler::compile_file(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
+        )
+        .unwrap(),
+    );
+    let opw = opw_puma::solver();
+    let opw_poses: Vec<_> = poses.iter().map(opw_puma::pose).collect();
+
+    // Outside the timing: every contender solves every pose, and they agree.
+    for (p, pj) in poses.iter().zip(&jet_poses) {
+        let ours = puma560::ik_all(p, &hint);
+        assert!(ours.iter().all(Result::is_ok), "{p:?}: {ours:?}");
+        assert_eq!(interp.ik_all(p, &hint).unwrap(), ours);
+        let jets = puma560::ik_all(pj, &hint);
+        for (j, o) in jets.iter().zip(&ours) {
+            assert_eq!(j.as_ref().unwrap().map(|x| x.v), *o.as_ref().unwrap());
+        }
+        assert_eq!(opw.inverse(&opw_puma::pose(p)).len(), 8);
+    }
+
+    let mut group = c.benchmark_group("puma560_ik_all_8");
+
+    let mut i = 0;
+    group.bench_function("generated", |b| {
+        b.iter(|| {
+            let p = &poses[i % N];
+            i += 1;
+            puma560::ik_all(black_box(p), black_box(&hint))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("interpreter", |b| {
+        b.iter(|| {
+            let p = &poses[i % N];
+            i += 1;
+            interp.ik_all(black_box(p), black_box(&hint))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("rs_opw_kinematics", |b| {
+        b.iter(|| {
+            let p = &poses[i % N];
+            i += 1;
+            opw.inverse(&opw_puma::pose(black_box(p)))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("rs_opw_kinematics_prepared", |b| {
+        b.iter(|| {
+            let p = &opw_poses[i % N];
+            i += 1;
+            opw.inverse(black_box(p))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("generated_jets", |b| {
+        b.iter(|| {
+            let p = &jet_poses[i % N];
+            i += 1;
+            puma560::ik_all(black_box(p), black_box(&hint))
+        })
+    });
+    group.finish();
+}
+
+/// Where the generated code's time goes (`kidym check models/puma560.toml`: `ik_all` is 548
+/// arithmetic operations, 14 sqrt, 1 sin_cos, 34 atan2, 48 selects, then `ik::finish` for each
+/// of the 8 configurations):
+///
+/// - `finish_x8`: `kidym::runtime::ik::finish` on the 8 configurations' raw outputs (the
+///   angles and margins, computed beforehand by the interpreter), as `ik_all` ends.
+/// - `atan2_x34`: 34 `Scalar::atan2` calls (the `libm` crate's) on `(r sin θ, r cos θ)` for
+///   34 of the pose's 48 solution angles, r in [0.1, 2]; `std_atan2_x34`: the same through
+///   std (glibc's), for comparison.
+fn parts(c: &mut Criterion) {
+    use kidym::runtime::Scalar;
+    use kidym::runtime::ik::{self, RAW};
+    let poses: Vec<Pose<f64>> = joint_jets()
+        .iter()
+        .map(|q| puma560::forward_kinematics(&q.map(|x| x.v)))
+        .collect();
+    let hint = [0.0; 6];
+    let interp = Interpreted::new(
+        kidym::compiler::compile_file(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
+        )
+        .unwrap(),
+    );
+    let raws: Vec<[[f64; RAW]; 8]> = poses
+        .iter()
+        .map(|p| {
+            let raw = interp.call("ik_all", &[&p.to_array(), &hint]).unwrap();
+            std::array::from_fn(|k| std::array::from_fn(|j| raw[RAW * k + j]))
+        })
+        .collect();
+    let mut rng = common::Rng::new(0xA7A2);
+    let pairs: Vec<[(f64, f64); 34]> = poses
+        .iter()
+        .map(|p| {
+            let sols = puma560::ik_all(p, &hint).map(|s| s.unwrap());
+            std::array::from_fn(|k| {
+                let (t, r) = (sols[k / 6][k % 6], rng.range(0.1, 2.0));
+                (r * t.sin(), r * t.cos())
+            })
+        })
+        .collect();
+    let mut group = c.benchmark_group("puma560_ik_parts");
+
+    let mut i = 0;
+    group.bench_function("finish_x8", |b| {
+        b.iter(|| {
+            let raw = black_box(&raws[i % N]);
+            i += 1;
+            raw.each_ref()
+                .map(|r| ik::finish(r, &puma560::RANGES, black_box(&hint), ik::REACH_TOLERANCE))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("atan2_x34", |b| {
+        b.iter(|| {
+            let p = black_box(&pairs[i % N]);
+            i += 1;
+            p.map(|(y, x)| Scalar::atan2(y, x))
+        })
+    });
+
+    let mut i = 0;
+    group.bench_function("std_atan2_x34", |b| {
+        b.iter(|| {
+            let p = black_box(&pairs[i % N]);
+            i += 1;
+            p.map(|(y, x)| f64::atan2(y, x))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, ik_all_8, parts);
+criterion_main!(benches);

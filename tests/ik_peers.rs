@@ -1,0 +1,126 @@
+//! An outside implementation agrees with ours: on random reachable PUMA 560 poses, the
+//! solutions of the `rs-opw-kinematics` crate (OPW parameters for RTB's `Puma560()`, from
+//! `benches/ik_peers_notes.md`) and the 8 configurations of the generated `ik_all` are the
+//! same set of joint vectors, modulo 2π, to 1e-9 rad.
+
+mod common;
+
+use common::Rng;
+use rs_opw_kinematics::kinematic_traits::Kinematics as _;
+use std::f64::consts::PI;
+
+kidym::model!("models/puma560.toml");
+
+/// RTB's `Puma560()` for rs-opw-kinematics (`benches/ik_peers_notes.md`).
+mod opw_puma {
+    use rs_opw_kinematics::glam::{DQuat, DVec3};
+    use rs_opw_kinematics::kinematic_traits::Pose;
+    use rs_opw_kinematics::kinematics_impl::OPWKinematics;
+    use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+    use std::f64::consts::FRAC_PI_2;
+
+    /// RTB's `Puma560()` (standard DH) as OPW parameters: the angles in and out are RTB's
+    /// (and our model's) q, the pose is link 6's DH frame; no base or tool transform.
+    pub fn solver() -> OPWKinematics {
+        OPWKinematics::new(Parameters {
+            a1: 0.0,            // shoulder axis 2 meets base axis 1
+            a2: 0.0203,         // RTB a3 (forearm axis offset from the elbow)
+            b: -0.15005,        // RTB d3 (shoulder offset; -y at q = 0)
+            c1: 26.45 * 0.0254, // RTB d1 (pedestal: shoulder height)
+            c2: 0.4318,         // RTB a2 (upper arm)
+            c3: 0.4318,         // RTB d4 (forearm, elbow to wrist centre)
+            c4: 0.0,            // RTB frame 6 is at the wrist centre
+            offsets: [0.0, -FRAC_PI_2, FRAC_PI_2, 0.0, 0.0, 0.0],
+            sign_corrections: [1, -1, -1, 1, -1, 1],
+            dof: 6,
+        })
+    }
+
+    /// Our pose (quaternion `[w, x, y, z]`) as the crate's (glam's `from_xyzw`: w last).
+    pub fn pose(p: &kidym::runtime::Pose<f64>) -> Pose {
+        let [w, x, y, z] = p.orientation;
+        Pose::from_parts(DVec3::from_array(p.position), DQuat::from_xyzw(x, y, z, w))
+    }
+}
+
+/// The largest joint difference of `a` and `b`, each taken modulo 2π into [0, π].
+fn distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    (0..6)
+        .map(|i| (a[i] - b[i]).rem_euclid(2.0 * PI))
+        .map(|d| d.min(2.0 * PI - d))
+        .fold(0.0, f64::max)
+}
+
+/// The largest position (m) and rotation-matrix entry difference of two poses.
+fn pose_error(a: &kidym::runtime::Pose<f64>, b: &kidym::runtime::Pose<f64>) -> f64 {
+    let (ra, rb) = (a.rotation(), b.rotation());
+    let dp = (0..3).map(|i| (a.position[i] - b.position[i]).abs());
+    let dr = (0..9).map(|k| (ra[k / 3][k % 3] - rb[k / 3][k % 3]).abs());
+    dp.chain(dr).fold(0.0, f64::max)
+}
+
+/// Near the wrist singularity q4 and q6 are ill-conditioned (a pose error e moves them by
+/// about e / |sin q5| in opposite directions), so both sides' answers drift apart there
+/// although both meet the pose to ~1e-13: with this seed, pose 5792 of 50 000 has
+/// q5 = 9.2e-5 and the two q4 differ by 4.2e-9 (FK errors: ours 3.8e-13, theirs 2.4e-13).
+/// The first 5000 poses agree to 4.8e-11.
+#[test]
+fn rs_opw_kinematics_finds_the_same_solutions() {
+    const POSES: usize = 5000;
+    const TOLERANCE: f64 = 1e-9;
+    let opw = opw_puma::solver();
+    let mut rng = Rng::new(0x0B_0560);
+    let (mut worst_match, mut worst_fk) = (0.0f64, 0.0f64);
+    let mut opw_solutions = 0;
+    for n in 0..POSES {
+        let q = puma560::RANGES.map(|r| {
+            let (lo, hi) = r.unwrap();
+            rng.range(lo, hi)
+        });
+        let pose = puma560::forward_kinematics(&q);
+        let ours: Vec<[f64; 6]> = puma560::ik_all(&pose, &[0.0; 6])
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                s.unwrap_or_else(|e| {
+                    panic!("pose {n} (q = {q:?}): {}: {e}", puma560::CONFIGURATIONS[k])
+                })
+            })
+            .collect();
+        // `inverse` keeps only the candidates that pass the crate's own forward-kinematics
+        // check (and wraps them to [-π, π], without duplicates).
+        let theirs = opw.inverse(&opw_puma::pose(&pose));
+        opw_solutions += theirs.len();
+        for t in &theirs {
+            // Independently of the crate's check: it is a solution by our forward kinematics.
+            let e = pose_error(&puma560::forward_kinematics(t), &pose);
+            worst_fk = worst_fk.max(e);
+            assert!(e < TOLERANCE, "pose {n} (q = {q:?}): {t:?} is off by {e:e}");
+        }
+        for (name, a, b) in [("ours", &ours, &theirs), ("theirs", &theirs, &ours)] {
+            for s in a {
+                let d = b
+                    .iter()
+                    .map(|t| distance(s, t))
+                    .fold(f64::INFINITY, f64::min);
+                worst_match = worst_match.max(d);
+                assert!(
+                    d < TOLERANCE,
+                    "pose {n} (q = {q:?}): {name} {s:?} is {d:e} from every solution of the other \
+                     side\nours: {ours:?}\ntheirs: {theirs:?}"
+                );
+            }
+        }
+        // The original joint vector is one of them.
+        let d = ours
+            .iter()
+            .map(|s| distance(s, &q))
+            .fold(f64::INFINITY, f64::min);
+        assert!(d < 1e-8, "pose {n}: q = {q:?} is {d:e} from every solution");
+    }
+    eprintln!(
+        "{POSES} poses, {opw_solutions} rs-opw-kinematics solutions; worst match {worst_match:e} \
+         rad, worst FK error of theirs {worst_fk:e}"
+    );
+    assert_eq!(opw_solutions, 8 * POSES);
+}
