@@ -146,37 +146,44 @@ pub fn finish<S: Scalar>(raw: &[S; RAW], ranges: &[Option<(f64, f64)>; 6], hint:
 }
 
 /// `x + 2πk` inside `range` and nearest to `near` (or nearest to `near` if none fits).
+#[inline]
 pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
+    const TURN: f64 = 2.0 * PI;
+    const PER_TURN: f64 = 1.0 / TURN;
     let v = x.value();
-    let k_near = ((near - v) / (2.0 * PI)).round_ties_even_no_std();
     if let Some((lo, hi)) = range {
-        let k_lo = ((lo - v) / (2.0 * PI)).ceil_no_std();
-        let k_hi = ((hi - v) / (2.0 * PI)).floor_no_std();
+        // the common case: a range narrower than a turn that already holds the angle
+        if hi - lo < TURN && lo <= v && v <= hi {
+            return x;
+        }
+        let k_lo = ceil((lo - v) * PER_TURN);
+        let k_hi = floor((hi - v) * PER_TURN);
         if k_lo <= k_hi {
-            let k = k_near.clamp(k_lo, k_hi);
-            return x.shifted(2.0 * PI * k);
+            let k = round((near - v) * PER_TURN).clamp(k_lo, k_hi);
+            return x.shifted(TURN * k);
         }
     }
-    x.shifted(2.0 * PI * k_near)
+    x.shifted(TURN * round((near - v) * PER_TURN))
 }
 
-/// Rounding without std (f64's `round`, `floor`, `ceil` are not in core).
-trait Round {
-    fn round_ties_even_no_std(self) -> f64;
-    fn floor_no_std(self) -> f64;
-    fn ceil_no_std(self) -> f64;
+/// Round half to even, without a libm call (exact for |x| < 2⁵¹; the sum with 1.5·2⁵²
+/// leaves no fraction bits).
+#[inline]
+fn round(x: f64) -> f64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    if x.abs() < 2_251_799_813_685_248.0 { (x + MAGIC) - MAGIC } else { x }
 }
 
-impl Round for f64 {
-    fn round_ties_even_no_std(self) -> f64 {
-        libm::rint(self)
-    }
-    fn floor_no_std(self) -> f64 {
-        libm::floor(self)
-    }
-    fn ceil_no_std(self) -> f64 {
-        libm::ceil(self)
-    }
+#[inline]
+fn floor(x: f64) -> f64 {
+    let r = round(x);
+    if r > x { r - 1.0 } else { r }
+}
+
+#[inline]
+fn ceil(x: f64) -> f64 {
+    let r = round(x);
+    if r < x { r + 1.0 } else { r }
 }
 
 /// The status of the three-point input: `raw` holds the pose (7) then the rigid-tool
@@ -336,12 +343,21 @@ pub fn nearest<S: Scalar>(previous: &[f64; 6], candidates: impl IntoIterator<Ite
 
 /// `x + 2πk` nearest to `reference`: unwrapping an angle along a motion.
 pub fn unwrap_near(x: f64, reference: f64) -> f64 {
-    x + 2.0 * PI * libm::rint((reference - x) / (2.0 * PI))
+    x + 2.0 * PI * round((reference - x) * (0.5 / PI))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rounding_without_libm() {
+        for &x in &[0.0, 0.4, 0.5, 1.5, 2.5, -0.5, -1.5, -2.7, 3.2, 1e15 + 0.5, -7.0] {
+            assert_eq!(round(x), libm::rint(x), "{x}");
+            assert_eq!(floor(x), libm::floor(x), "{x}");
+            assert_eq!(ceil(x), libm::ceil(x), "{x}");
+        }
+    }
 
     #[test]
     fn fit_prefers_the_range_then_the_hint() {

@@ -34,8 +34,14 @@ pub struct Signs {
 /// The joint values and margins of one configuration.
 #[derive(Clone, Copy, Debug)]
 pub struct Solution {
-    /// q1 … q6.
+    /// q1 … q6 (chain order).
     pub q: [ExprId; 6],
+    /// The joint angles θ1 … θ6 (θ = scale · q).
+    pub theta: [ExprId; 6],
+    /// Positive where the wrist is regular (axes 4 and 6 not aligned).
+    pub regular: ExprId,
+    /// θ4 as the regular formula gives it (before the hint is taken at the singularity).
+    pub theta4_regular: ExprId,
     /// Shoulder excess (m), elbow excess (m), wrist excess (cosine), shoulder spread,
     /// elbow spread, wrist spread (sin of the angle between axes 4 and 6).
     pub status: [ExprId; 6],
@@ -61,7 +67,33 @@ fn joint_rotation(g: &mut Graph, arm: &Arm, i: usize, a: &Angle) -> M3 {
 
 /// Solves one configuration for a tool pose `(rt, pt)` (absolute frame); `hint` is the
 /// angle of joint 4 to take at the wrist singularity.
+///
+/// Where the wrist allows it (checked at compile time: [`Arm::wrist_flip`]), the flipped
+/// wrist branch is the other one turned by half turns — (θ4 + π, 2φ5 − θ5, θ6 + π) — and
+/// costs no trigonometric call of its own.
 pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Signs) -> Solution {
+    if signs.wrist == 1 {
+        if let Some(phi5) = arm.wrist_flip() {
+            let base = solve_direct(g, arm, rt, pt, hint, Signs { wrist: -1, ..signs });
+            let pi = g.cst(std::f64::consts::PI);
+            let t4 = g.add(base.theta4_regular, pi);
+            let t4 = g.select(base.regular, t4, hint);
+            let phi = g.cst(2.0 * phi5);
+            let t5 = g.sub(phi, base.theta[4]);
+            let t6 = g.add(base.theta[5], pi);
+            let t6 = g.select(base.regular, t6, base.theta[5]);
+            let mut theta = base.theta;
+            theta[3] = t4;
+            theta[4] = t5;
+            theta[5] = t6;
+            let q = [0, 1, 2, 3, 4, 5].map(|i| g.scale(arm.scale[i], theta[i]));
+            return Solution { q, theta, ..base };
+        }
+    }
+    solve_direct(g, arm, rt, pt, hint, signs)
+}
+
+fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Signs) -> Solution {
     let [c1, c2, c3, c4, c5, c6] = arm.before;
     let [u1, u2, u3, u4, u5, u6] = arm.axis;
     // 1. joint 6's frame and the wrist point
@@ -171,6 +203,9 @@ pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Sig
     let wrist_spread = g.sqrt(across);
     Solution {
         q,
+        theta: thetas,
+        regular,
+        theta4_regular: turn4.angle.theta,
         status: [
             shoulder.excess,
             elbow_excess,

@@ -93,11 +93,19 @@ fn nearest_point(lines: &[([f64; 3], [f64; 3])]) -> [f64; 3] {
     [x[0], x[1], x[2]]
 }
 
+/// `x > 0` rounded up to two significant digits, written plainly (0.01200001 → "0.013").
+fn round_up(x: f64) -> String {
+    let e = x.log10().floor() as i32;
+    let unit = 10f64.powi(e - 1);
+    let decimals = (1 - e).max(0) as usize;
+    format!("{:.*}", decimals, (x / unit).ceil() * unit)
+}
+
 impl Arm {
     /// Checks that the model belongs to the family and reads off its constants; the error
     /// says which condition fails and by how much.
     pub fn new(model: &Model, tree: &JointTree, spec: &IkSpec) -> Result<Arm, Diagnostic> {
-        let fail = |msg: String, help: &str| {
+        let fail = |msg: String, help: &str| -> Result<Arm, Diagnostic> {
             Err(Diagnostic::new(msg, spec.span.clone())
                 .label("this solver does not fit the robot")
                 .help(help.to_string()))
@@ -113,10 +121,19 @@ impl Arm {
             );
         }
         let name = |i: usize| model.coordinates[tree.nodes[i].coordinate].name.clone();
+        // "joint 3 (`q3`, in body `link3`)": where to look in the file.
+        let joint = |i: usize| {
+            let c = &model.coordinates[tree.nodes[i].coordinate];
+            let body = model.bodies.get(c.body).map_or("?", |b| b.name.as_str());
+            format!("joint {} (`{}`, in body `{body}`)", i + 1, c.name)
+        };
         for (i, n) in tree.nodes.iter().enumerate() {
             if n.kind != JointKind::Revolute {
                 return fail(
-                    format!("joint {} (`{}`) is prismatic", i + 1, name(i)),
+                    format!(
+                        "{} is prismatic; the spherical-wrist solver needs six revolute joints",
+                        joint(i)
+                    ),
                     family,
                 );
             }
@@ -127,17 +144,22 @@ impl Arm {
                 });
                 return fail(
                     format!(
-                        "the joints are not one chain: joint {} (`{}`) is carried by {parent}",
-                        i + 1,
-                        name(i)
+                        "the joints are not one chain: {} is carried by {parent}",
+                        joint(i)
                     ),
                     family,
                 );
             }
             if n.scale.abs() != 1.0 {
                 return fail(
-                    format!("joint {} turns by {}·{}", i + 1, n.scale, name(i)),
-                    "the solver needs each joint angle to be ±(its coordinate) plus a constant",
+                    format!(
+                        "{} turns by {}·{}, not by ±{}",
+                        joint(i),
+                        n.scale,
+                        name(i),
+                        name(i)
+                    ),
+                    "the solver needs each joint angle to be ±(its coordinate) plus a constant, e.g. rz(q1) or rz(-q1 + deg(90)); a gear between motor and joint is a rotor element's ratio",
                 );
             }
         }
@@ -145,30 +167,50 @@ impl Arm {
         if tool_at.node != Some(5) {
             return fail(
                 format!(
-                    "the tool body `{}` does not move with joint 6 (`{}`)",
+                    "the tool body `{}` does not move with {}",
                     model.bodies[spec.tool].name,
-                    name(5)
+                    joint(5)
                 ),
-                "[ik] tool names a body fixed to the last link",
+                "[ik] tool names the last link or a body fixed to it",
             );
         }
         let axes = zero_pose_axes(tree);
-        let angle = |a: usize, b: usize| norm(cross(axes[a].1, axes[b].1)).asin();
+        // The angle between two axes as lines, in [0, π/2] (never NaN, exact near 0).
+        let angle = |a: usize, b: usize| {
+            let (u, v) = (axes[a].1, axes[b].1);
+            norm(cross(u, v)).atan2(dot(u, v).abs())
+        };
+        let pair = |a: usize, b: usize| {
+            let of = |i: usize| {
+                let c = &model.coordinates[tree.nodes[i].coordinate];
+                let body = model.bodies.get(c.body).map_or("?", |b| b.name.as_str());
+                format!("`{}` in `{body}`", c.name)
+            };
+            format!("axes {} and {} (of {} and {})", a + 1, b + 1, of(a), of(b))
+        };
         if angle(0, 1) < 1e-9 {
-            return fail("axes 1 and 2 are parallel".into(), family);
+            return fail(
+                format!("{} are parallel at the zero pose", pair(0, 1)),
+                "the shoulder axis 2 must cross axis 1 at an angle (90° on PUMA-like arms, e.g. rx(pi/2) after joint 1), so that joint 1 turns the arm's plane",
+            );
         }
         if angle(1, 2) > 1e-9 {
+            let a = angle(1, 2);
             return fail(
                 format!(
-                    "axes 2 and 3 are not parallel: they differ by {:.3e} rad at the zero pose",
-                    angle(1, 2)
+                    "{} are not parallel: they differ by {a:.3e} rad ({:.3}°) at the zero pose",
+                    pair(1, 2),
+                    a.to_degrees()
                 ),
-                family,
+                "the elbow axis 3 must be parallel to the shoulder axis 2, so that joints 2 and 3 move the wrist in one plane; check the rotations between the two joints",
             );
         }
         for (a, b) in [(3, 4), (4, 5)] {
             if angle(a, b) < 1e-9 {
-                return fail(format!("axes {} and {} are parallel", a + 1, b + 1), family);
+                return fail(
+                    format!("{} are parallel at the zero pose", pair(a, b)),
+                    "each wrist axis must cross the next at an angle (90° on PUMA-like arms), so that the wrist can reach every orientation",
+                );
             }
         }
         let mut miss: f64 = 0.0;
@@ -190,10 +232,15 @@ impl Arm {
         if miss > spec.tolerance.max(1e-12 * lengths) {
             return fail(
                 format!(
-                    "axes {} and {} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)",
-                    worst.0, worst.1, miss, spec.tolerance
+                    "{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)",
+                    pair(worst.0 - 1, worst.1 - 1),
+                    miss,
+                    spec.tolerance
                 ),
-                "the three wrist axes must meet in one point; if they miss by a little, raise [ik] tolerance and the solution is refined by Newton's method",
+                &format!(
+                    "the three wrist axes must meet in one point (Pieper's condition); if they miss by a little, give [ik] tolerance = {} (m) or more: the ideal wrist is then solved in closed form and refined by Newton's method",
+                    round_up(miss)
+                ),
             );
         }
         let mut frames: Vec<Iso> = Vec::new();
@@ -226,6 +273,35 @@ impl Arm {
             miss,
             up,
         })
+    }
+
+    /// φ5, if the wrist's two branches are related by half turns: the orientation at
+    /// (θ4, θ5, θ6) equals that at (θ4 + π, 2φ5 − θ5, θ6 + π), where φ5 is the middle angle
+    /// with axes 4 and 6 aligned (true for the usual orthogonal wrists; checked numerically).
+    pub fn wrist_flip(&self) -> Option<f64> {
+        let [_, _, _, c4, c5, c6] = self.before;
+        let [_, _, _, u4, u5, u6] = self.axis;
+        let t = |c: &Iso| [0, 1, 2].map(|i| [0, 1, 2].map(|j| c.r[j][i]));
+        let h = {
+            let m = t(&c5);
+            [0, 1, 2].map(|i| dot(m[i], u4))
+        };
+        let p = c6.rotate(u6);
+        let a = dot(h, p) - dot(h, u5) * dot(u5, p);
+        let b = dot(h, cross(u5, p));
+        let phi = b.atan2(a);
+        let rot = |a: f64, b: f64, c: f64| {
+            let r = |u: [f64; 3], x: f64| Iso::rotation(u, x);
+            Iso { p: [0.0; 3], ..c4 }.then(&r(u4, a)).then(&Iso { p: [0.0; 3], ..c5 }).then(&r(u5, b)).then(&Iso { p: [0.0; 3], ..c6 }).then(&r(u6, c))
+        };
+        let samples = [(0.3, 0.7, -1.1), (-2.0, 2.5, 0.4), (1.4, -0.2, 2.9)];
+        samples
+            .iter()
+            .all(|&(a, b, c)| {
+                let (x, y) = (rot(a, b, c), rot(a + std::f64::consts::PI, 2.0 * phi - b, c + std::f64::consts::PI));
+                (0..3).all(|i| (0..3).all(|j| (x.r[i][j] - y.r[i][j]).abs() < 1e-12))
+            })
+            .then_some(phi)
     }
 
     /// Whether the wrist axes miss each other (the analytic solution is then refined).

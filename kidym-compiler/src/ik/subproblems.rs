@@ -85,15 +85,16 @@ pub fn circle_plane_with(
     let as_ = g.scale(sigma, as_);
     let x = g.sub(ac, bs);
     let y = g.add(bc, as_);
+    // R² vanishes only for degenerate inputs, which the excess reports (out of reach)
     let one = g.one();
-    let inv = g.guarded_div(one, r2, TINY);
+    let inv = g.div(one, r2);
     let cos = g.mul(x, inv);
     let sin = g.mul(y, inv);
     let theta = g.atan2(y, x);
     let radius = g.sqrt(r2);
     let abs_c = g.call(Func::Abs, c);
     let excess = g.sub(abs_c, radius);
-    let spread = g.guarded_div(s, radius, TINY);
+    let spread = g.div(s, radius);
     Root {
         angle: Angle { theta, cos, sin },
         excess,
@@ -115,23 +116,24 @@ pub struct Turn {
 /// Subproblem 1 (circle and point): the angle θ with `Rot(k, θ) y = x`, for `x` and `y` of
 /// equal length across `k`.
 pub fn circle_point(g: &mut Graph, k: [f64; 3], y: V3, x: V3) -> Turn {
-    let ky = spatial::dot_const(g, k, y);
-    let kx = spatial::dot_const(g, k, x);
-    let yx = spatial::dot(g, y, x);
-    let kk = g.mul(ky, kx);
-    let p = g.sub(yx, kk);
-    let yxx = spatial::cross(g, y, x);
-    let q = spatial::dot_const(g, k, yxx);
-    let yy = spatial::dot(g, y, y);
-    let ky2 = g.mul(ky, ky);
-    let across = g.sub(yy, ky2);
+    // Components across k by cross products (no cancellation when they are small):
+    // P = y⊥·x⊥, Q = k·(y × x), |y⊥|² = |k × y|².
+    let kv = spatial::vconst(g, k);
+    let yp = spatial::cross(g, kv, y);
+    let xp = spatial::cross(g, kv, x);
+    let p = spatial::dot(g, yp, xp);
+    let q = spatial::dot(g, yp, x);
+    let across = spatial::dot(g, yp, yp);
+    // cos and sin normalised by √(P² + Q²), so that they stay a unit pair next to the
+    // singularity, where |x⊥| and |y⊥| are small and computed from different data
+    let p2 = g.mul(p, p);
+    let q2 = g.mul(q, q);
+    let n2 = g.add(p2, q2);
+    let n = g.sqrt(n2);
     let one = g.one();
-    let inv = g.guarded_div(one, across, TINY);
+    let inv = g.guarded_div(one, n, TINY);
     let cos = g.mul(p, inv);
     let sin = g.mul(q, inv);
     let theta = g.atan2(q, p);
-    Turn {
-        angle: Angle { theta, cos, sin },
-        across,
-    }
+    Turn { angle: Angle { theta, cos, sin }, across }
 }

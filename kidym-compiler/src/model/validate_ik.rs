@@ -4,10 +4,14 @@ use super::diagnostic::Diagnostic;
 use super::schema::{RawConfiguration, RawFile, Str};
 use super::source::{closest, is_identifier};
 use super::validate::Ctx;
-use super::{Configuration, Elbow, IkSpec, Model, Shoulder, Wrist};
+use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
 
 /// The solvers `[ik] solver` may name.
 const SOLVERS: &[&str] = &["spherical-wrist"];
+
+/// Below this sine of the triangle's angle at the first point, three tool points count as
+/// collinear (the threshold of `kidym_runtime::ik::pose_from_points`).
+const COLLINEAR: f64 = 1e-6;
 
 impl Ctx<'_> {
     /// `[ik]` and `[configurations]` → an [`IkSpec`] (or `None`, with errors reported).
@@ -40,9 +44,13 @@ impl Ctx<'_> {
             return None;
         }
         let tool = match &spec.tool {
-            Some(t) => self.body_ref(t, &model.bodies)?,
+            Some(t) => self.tool_ref(t, model)?,
             None => model.bodies.len().checked_sub(1)?,
         };
+        let tool_span = spec.tool.as_ref().map_or(ik.span(), |t| t.span());
+        if !self.tool_moves(model, tool, tool_span, spec.tool.is_none()) {
+            return None;
+        }
         let points = match &spec.points {
             None => None,
             Some(list) => {
@@ -59,34 +67,71 @@ impl Ctx<'_> {
                 for (i, n) in names.iter().enumerate() {
                     idx[i] = self.point_ref(n, model)?;
                 }
+                for (i, n) in names.iter().enumerate() {
+                    let body = model.points[idx[i]].body;
+                    if !rigidly_attached(model, body, tool) {
+                        let name = &model.bodies[tool].name;
+                        self.error(
+                            Diagnostic::new(
+                                format!(
+                                    "point `{}` is fixed in body `{}`, which does not move with the tool `{name}`",
+                                    n.get_ref(),
+                                    model.bodies[body].name
+                                ),
+                                n.span(),
+                            )
+                            .label("not on the tool")
+                            .help(format!("the three points of [ik] points are fixed in the tool `{name}` or in a body attached to it without a joint")),
+                        );
+                        return None;
+                    }
+                }
+                self.triangle(model, idx, list.span())?;
                 Some(idx)
             }
         };
         let tolerance = match &spec.tolerance {
-            Some(t) => self.number(t, "tolerance")?,
+            Some(t) => self.number(t, "[ik] tolerance")?,
             None => 1e-9,
         };
         let point_tolerance = match &spec.point_tolerance {
-            Some(t) => self.number(t, "point tolerance")?,
+            Some(t) => self.number(t, "[ik] point_tolerance")?,
             None => 1e-6,
         };
-        for (v, what, n) in [
-            (tolerance, "tolerance", &spec.tolerance),
-            (point_tolerance, "point tolerance", &spec.point_tolerance),
+        for (v, key, what, n) in [
+            (
+                tolerance,
+                "tolerance",
+                "the largest miss of the wrist axes (m) that Newton refinement repairs: zero or positive (default 1e-9)",
+                &spec.tolerance,
+            ),
+            (
+                point_tolerance,
+                "point_tolerance",
+                "the largest disagreement (m) of the three given points with the rigid tool: zero or positive (default 1e-6)",
+                &spec.point_tolerance,
+            ),
         ] {
             if v < 0.0 {
                 let span = n.as_ref().map_or(ik.span(), |n| n.span());
                 self.error(
-                    Diagnostic::new(format!("the {what} is negative ({v})"), span)
+                    Diagnostic::new(format!("[ik] {key} is negative ({v:e} m)"), span)
                         .label("negative")
-                        .help(format!("the {what} is a distance in m, zero or positive")),
+                        .help(format!("{key} is {what}")),
                 );
                 return None;
             }
         }
         let max_iterations = match &spec.max_iterations {
             Some(m) if *m.get_ref() < 1 || *m.get_ref() > 1000 => {
-                self.error(Diagnostic::new(format!("max_iterations = {} is out of range", m.get_ref()), m.span()).label("not in 1..=1000").help("Newton refinement converges in a few iterations; give 1 to 1000 (default 30)"));
+                self.error(
+                    Diagnostic::new(
+                        format!("[ik] max_iterations = {} is out of range", m.get_ref()),
+                        m.span(),
+                    )
+                    .label("not in 1..=1000")
+                    .help("Newton refinement converges in a few iterations; give 1 to 1000 (default 30)"),
+                );
                 return None;
             }
             Some(m) => *m.get_ref() as usize,
@@ -104,18 +149,149 @@ impl Ctx<'_> {
         })
     }
 
+    /// Whether every coordinate moves the tool body (reported if not): the tool's pose
+    /// cannot fix a coordinate that does not move it.
+    fn tool_moves(
+        &mut self,
+        model: &Model,
+        tool: usize,
+        span: std::ops::Range<usize>,
+        defaulted: bool,
+    ) -> bool {
+        let moving = moved_by(model, tool);
+        let jointed = jointed(model);
+        let Some(c) =
+            (0..model.coordinates.len()).find(|c| jointed.contains(c) && !moving.contains(c))
+        else {
+            return true;
+        };
+        let candidates = tool_candidates(model);
+        let help = if candidates.is_empty() {
+            "[ik] tool names the body whose pose the inverse kinematics takes: one that every joint moves (the last link, or a body fixed to it)".to_string()
+        } else {
+            format!(
+                "[ik] tool names the body whose pose the inverse kinematics takes: one that every joint moves, here {}",
+                candidates.join(", ")
+            )
+        };
+        let name = &model.bodies[tool].name;
+        let what = if defaulted {
+            format!("the tool (by default the last body, `{name}`)")
+        } else {
+            format!("the tool body `{name}`")
+        };
+        self.error(
+            Diagnostic::new(
+                format!(
+                    "{what} does not move with the coordinate `{}`",
+                    model.coordinates[c].name
+                ),
+                span,
+            )
+            .label(format!("not moved by `{}`", model.coordinates[c].name))
+            .help(help),
+        );
+        false
+    }
+
+    /// The body `[ik] tool` names, or reported.
+    fn tool_ref(&mut self, t: &Str, model: &Model) -> Option<usize> {
+        let name = t.get_ref();
+        if let Some(i) = model.bodies.iter().position(|b| &b.name == name) {
+            return Some(i);
+        }
+        let known: Vec<&str> = model.bodies.iter().map(|b| b.name.as_str()).collect();
+        let fit = tool_candidates(model);
+        let help = match closest(name, known.iter().copied()) {
+            Some(c) => format!("did you mean `{c}`? the bodies are: {}", known.join(", ")),
+            None if fit.is_empty() => format!("the bodies are: {}", known.join(", ")),
+            None => format!(
+                "[ik] tool names the body whose pose the inverse kinematics takes, one that every joint moves: {}",
+                fit.join(", ")
+            ),
+        };
+        self.error(
+            Diagnostic::new(format!("unknown tool body `{name}`"), t.span())
+                .label("no body of this name")
+                .help(help),
+        );
+        None
+    }
+
+    /// Checks that the three tool points span a triangle (reported if not).
+    fn triangle(
+        &mut self,
+        model: &Model,
+        idx: [usize; 3],
+        span: std::ops::Range<usize>,
+    ) -> Option<()> {
+        // They move together, so their shape is that at the zero pose.
+        let p = idx.map(|i| absolute_at_zero(model, model.points[i].body, model.points[i].at));
+        let name = |k: usize| model.points[idx[k]].name.as_str();
+        for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+            let d = norm(sub(p[b], p[a]));
+            if d < 1e-9 {
+                self.error(
+                    Diagnostic::new(
+                        format!(
+                            "points `{}` and `{}` coincide ({d:.3e} m apart)",
+                            name(a),
+                            name(b)
+                        ),
+                        span,
+                    )
+                    .label("not a triangle")
+                    .help("the three points fix the tool's orientation only if they span a triangle: use three distinct points that are not on one line"),
+                );
+                return None;
+            }
+        }
+        let (a, b) = (sub(p[1], p[0]), sub(p[2], p[0]));
+        let sine = norm(cross(a, b)) / (norm(a) * norm(b));
+        if sine <= COLLINEAR {
+            self.error(
+                Diagnostic::new(
+                    format!(
+                        "points `{}`, `{}` and `{}` lie on one line (the sine of the angle at `{}` is {sine:.3e})",
+                        name(0),
+                        name(1),
+                        name(2),
+                        name(0)
+                    ),
+                    span,
+                )
+                .label("collinear")
+                .help(format!("the three points fix the tool's orientation only if they span a triangle: move one off the line (the sine must exceed {COLLINEAR:e})")),
+            );
+            return None;
+        }
+        Some(())
+    }
+
     fn point_ref(&mut self, n: &Str, model: &Model) -> Option<usize> {
         match model.points.iter().position(|p| &p.name == n.get_ref()) {
             Some(i) => Some(i),
             None => {
                 let known: Vec<&str> = model.points.iter().map(|p| p.name.as_str()).collect();
-                let help = match closest(n.get_ref(), known.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`?"),
-                    None if known.is_empty() => "define the points in [points], e.g. K = { body = \"link6\", at = [0, 0, 0] }".to_string(),
+                let name = n.get_ref();
+                // A one- or two-letter name is near every other short name: suggest only a
+                // different case then.
+                let suggestion = known
+                    .iter()
+                    .copied()
+                    .find(|k| k.eq_ignore_ascii_case(name))
+                    .or_else(|| {
+                        (name.chars().count() > 2)
+                            .then(|| closest(name, known.iter().copied()))
+                            .flatten()
+                    });
+                let help = match suggestion {
+                    _ if known.is_empty() => "define the points in [points], e.g. K = { body = \"link6\", at = [0, 0, 0] }".to_string(),
+                    Some(c) => format!("did you mean `{c}`? the points are: {}", known.join(", ")),
                     None => format!("the points are: {}", known.join(", ")),
                 };
                 self.error(
-                    Diagnostic::new(format!("unknown point `{}`", n.get_ref()), n.span())
+                    Diagnostic::new(format!("unknown point `{name}`"), n.span())
                         .label("not in [points]")
                         .help(help),
                 );
@@ -147,7 +323,14 @@ impl Ctx<'_> {
         for (k, c) in &raw.configurations {
             let name = k.get_ref();
             if !is_identifier(name) {
-                self.error(Diagnostic::new(format!("configuration name `{name}` is not an identifier"), k.span()).label("not an identifier").help("name configurations like lun, upper, elbow_down: they name generated functions"));
+                self.error(
+                    Diagnostic::new(
+                        format!("configuration name `{name}` is not an identifier"),
+                        k.span(),
+                    )
+                    .label("not an identifier")
+                    .help("configurations name generated functions (ik_<name>): use letters, digits and `_`, starting with a letter, e.g. lun, upper, elbow_down"),
+                );
                 ok = false;
                 continue;
             }
@@ -156,7 +339,32 @@ impl Ctx<'_> {
                     if let Some(twin) = out.iter().find(|o| {
                         (o.shoulder, o.elbow, o.wrist) == (conf.shoulder, conf.elbow, conf.wrist)
                     }) {
-                        self.error(Diagnostic::new(format!("configurations `{}` and `{name}` are the same", twin.name), k.span()).label("same signs as another").help("each configuration takes a different combination of shoulder, elbow and wrist"));
+                        let shoulder = match conf.shoulder {
+                            Some(Shoulder::Left) => "left",
+                            Some(Shoulder::Right) => "right",
+                            None => "that of the zero pose",
+                        };
+                        let elbow = if conf.elbow == Elbow::Up {
+                            "up"
+                        } else {
+                            "down"
+                        };
+                        let wrist = if conf.wrist == Wrist::NoFlip {
+                            "noflip"
+                        } else {
+                            "flip"
+                        };
+                        self.error(
+                            Diagnostic::new(
+                                format!(
+                                    "configurations `{}` and `{name}` are the same: shoulder {shoulder}, elbow {elbow}, wrist {wrist}",
+                                    twin.name
+                                ),
+                                k.span(),
+                            )
+                            .label(format!("same signs as `{}`", twin.name))
+                            .help("each configuration takes a different combination of shoulder, elbow and wrist (omitted: elbow = \"up\", wrist = \"noflip\"); remove one or change a sign"),
+                        );
                         ok = false;
                     }
                     out.push(conf);
@@ -174,11 +382,17 @@ impl Ctx<'_> {
                 s,
                 &[("left", Shoulder::Left), ("right", Shoulder::Right)],
                 "shoulder",
+                "the side of the zero pose",
             )?),
         };
         let elbow = match &c.elbow {
             None => Elbow::Up,
-            Some(s) => self.sign(s, &[("up", Elbow::Up), ("down", Elbow::Down)], "elbow")?,
+            Some(s) => self.sign(
+                s,
+                &[("up", Elbow::Up), ("down", Elbow::Down)],
+                "elbow",
+                "\"up\"",
+            )?,
         };
         let wrist = match &c.wrist {
             None => Wrist::NoFlip,
@@ -186,6 +400,7 @@ impl Ctx<'_> {
                 s,
                 &[("noflip", Wrist::NoFlip), ("flip", Wrist::Flip)],
                 "wrist",
+                "\"noflip\"",
             )?,
         };
         Some(Configuration {
@@ -196,18 +411,150 @@ impl Ctx<'_> {
         })
     }
 
-    fn sign<T: Copy>(&mut self, s: &Str, options: &[(&str, T)], what: &str) -> Option<T> {
+    fn sign<T: Copy>(
+        &mut self,
+        s: &Str,
+        options: &[(&str, T)],
+        what: &str,
+        default: &str,
+    ) -> Option<T> {
         match options.iter().find(|(n, _)| n == s.get_ref()) {
             Some(&(_, v)) => Some(v),
             None => {
-                let names: Vec<&str> = options.iter().map(|(n, _)| *n).collect();
+                let names: Vec<String> = options.iter().map(|(n, _)| format!("\"{n}\"")).collect();
+                let alternatives = names.join(" or ");
+                let help = match closest(s.get_ref(), options.iter().map(|(n, _)| *n)) {
+                    Some(c) => format!(
+                        "did you mean \"{c}\"? {what} is {alternatives} (omitted: {default})"
+                    ),
+                    None => format!("{what} is {alternatives} (omitted: {default})"),
+                };
                 self.error(
-                    Diagnostic::new(format!("`{}` is not a {what} sign", s.get_ref()), s.span())
-                        .label(format!("expected {}", names.join(" or ")))
-                        .help(format!("{what} is one of: {}", names.join(", "))),
+                    Diagnostic::new(format!("unknown {what} sign `{}`", s.get_ref()), s.span())
+                        .label(format!("expected {alternatives}"))
+                        .help(help),
                 );
                 None
             }
         }
     }
+}
+
+/// The coordinates that have a joint (the others are reported elsewhere).
+fn jointed(model: &Model) -> Vec<usize> {
+    model
+        .bodies
+        .iter()
+        .flat_map(|b| b.frame.iter())
+        .filter_map(|s| s.value.coordinate)
+        .collect()
+}
+
+/// The bodies that every joint moves: those whose pose can be the IK's input.
+fn tool_candidates(model: &Model) -> Vec<&str> {
+    let jointed = jointed(model);
+    (0..model.bodies.len())
+        .filter(|&b| {
+            let m = moved_by(model, b);
+            jointed.iter().all(|c| m.contains(c))
+        })
+        .map(|b| model.bodies[b].name.as_str())
+        .collect()
+}
+
+/// The bodies from `b` up to the root, `b` first (cut short should the parents loop).
+fn ancestors(model: &Model, b: usize) -> Vec<usize> {
+    let mut out = vec![b];
+    let mut at = b;
+    while let Some(p) = model.bodies.get(at).and_then(|x| x.parent) {
+        if out.len() > model.bodies.len() || out.contains(&p) {
+            break;
+        }
+        out.push(p);
+        at = p;
+    }
+    out
+}
+
+/// The coordinates whose joints lie between the absolute frame and body `b`.
+fn moved_by(model: &Model, b: usize) -> Vec<usize> {
+    ancestors(model, b)
+        .iter()
+        .flat_map(|&a| model.bodies[a].frame.iter())
+        .filter_map(|s| s.value.coordinate)
+        .collect()
+}
+
+/// Whether bodies `a` and `b` are attached to each other without a joint between them.
+fn rigidly_attached(model: &Model, a: usize, b: usize) -> bool {
+    let (up_a, up_b) = (ancestors(model, a), ancestors(model, b));
+    let common = up_a.iter().find(|x| up_b.contains(x)).copied();
+    let below = |up: &[usize]| -> Vec<usize> {
+        up.iter()
+            .copied()
+            .take_while(|x| Some(*x) != common)
+            .collect()
+    };
+    below(&up_a).into_iter().chain(below(&up_b)).all(|x| {
+        model.bodies[x]
+            .frame
+            .iter()
+            .all(|s| s.value.coordinate.is_none())
+    })
+}
+
+/// The absolute position of the point `at` of body `b` at the zero pose.
+fn absolute_at_zero(model: &Model, b: usize, at: [f64; 3]) -> [f64; 3] {
+    let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut p = [0.0; 3];
+    for &x in ancestors(model, b).iter().rev() {
+        for s in &model.bodies[x].frame {
+            let v = s.value.offset;
+            match s.motion {
+                StepKind::Shift => {
+                    let d = mv(&r, s.axis);
+                    p = [0, 1, 2].map(|i| p[i] + v * d[i]);
+                }
+                StepKind::Rotate => r = mm(&r, &rotation(s.axis, v)),
+            }
+        }
+    }
+    let d = mv(&r, at);
+    [0, 1, 2].map(|i| p[i] + d[i])
+}
+
+fn mv(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| (0..3).map(|k| r[i][k] * v[k]).sum())
+}
+
+fn mm(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// The rotation by `angle` about the unit `axis` (Rodrigues).
+fn rotation(axis: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
+    let (s, c) = angle.sin_cos();
+    let [x, y, z] = axis;
+    let t = 1.0 - c;
+    [
+        [c + x * x * t, x * y * t - z * s, x * z * t + y * s],
+        [y * x * t + z * s, c + y * y * t, y * z * t - x * s],
+        [z * x * t - y * s, z * y * t + x * s, c + z * z * t],
+    ]
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
 }

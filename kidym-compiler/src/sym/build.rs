@@ -255,15 +255,13 @@ impl Graph {
         self.intern(Node::Select(c, a, b))
     }
 
-    /// `a / b` where `b` may vanish: `b` is replaced by `tiny` (keeping its sign) when
-    /// `|b| < tiny`, so that the quotient stays finite at degenerate inputs.
+    /// `a / b` where `b` may vanish: `b` is replaced by `tiny` when `|b| ≤ tiny`, so that
+    /// the quotient stays finite at degenerate inputs.
     pub fn guarded_div(&mut self, a: ExprId, b: ExprId, tiny: f64) -> ExprId {
         let mag = self.call(Func::Abs, b);
         let t = self.cst(tiny);
         let margin = self.sub(mag, t);
-        let nt = self.cst(-tiny);
-        let floor = self.select(b, t, nt);
-        let den = self.select(margin, b, floor);
+        let den = self.select(margin, b, t);
         self.div(a, den)
     }
 
