@@ -205,7 +205,10 @@ kidym::model!("models/welder.toml");
 
 #[test]
 fn ik_writes_every_configuration_of_every_pose() {
-    let qs = [[0.3, -0.4, 0.8, 0.2, 0.9, -0.3], [1.2, -0.8, 0.4, -0.6, -0.7, 1.1]];
+    let qs = [
+        [0.3, -0.4, 0.8, 0.2, 0.9, -0.3],
+        [1.2, -0.8, 0.4, -0.6, -0.7, 1.1],
+    ];
     let mut text = String::from("x,y,z,qw,qx,qy,qz,extra\n");
     for q in &qs {
         let p = puma560::forward_kinematics(q).to_array();
@@ -213,7 +216,12 @@ fn ik_writes_every_configuration_of_every_pose() {
     }
     text += "9,9,9,1,0,0,0,1\n";
     let path = temp_csv("poses.csv", &text);
-    let o = kidym(&["ik", "models/puma560.toml", "--poses", path.to_str().unwrap()]);
+    let o = kidym(&[
+        "ik",
+        "models/puma560.toml",
+        "--poses",
+        path.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     let mut lines = out.lines();
@@ -233,7 +241,10 @@ fn ik_writes_every_configuration_of_every_pose() {
     }
     for row in &rows[16..] {
         assert!(row.contains("out of reach"), "{row}");
-        assert!(row.contains(",,,,,,"), "no numbers for an unreachable pose: {row}");
+        assert!(
+            row.contains(",,,,,,"),
+            "no numbers for an unreachable pose: {row}"
+        );
     }
 }
 
@@ -243,17 +254,33 @@ fn ik_takes_the_three_tool_points() {
     let [k, e, d] = welder::points(&q);
     let text = format!(
         "D_x,D_y,D_z,E_x,E_y,E_z,K_x,K_y,K_z\n{}\n",
-        [d, e, k].iter().flatten().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(",")
+        [d, e, k]
+            .iter()
+            .flatten()
+            .map(|v| format!("{v:?}"))
+            .collect::<Vec<_>>()
+            .join(",")
     );
     let path = temp_csv("points.csv", &text);
-    let o = kidym(&["ik", "models/welder.toml", "--poses", path.to_str().unwrap()]);
+    let o = kidym(&[
+        "ik",
+        "models/welder.toml",
+        "--poses",
+        path.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    let upper = out.lines().find(|l| l.starts_with("0,upper,")).expect("the paper's upper configuration");
+    let upper = out
+        .lines()
+        .find(|l| l.starts_with("0,upper,"))
+        .expect("the paper's upper configuration");
     assert!(upper.ends_with(",ok"), "{upper}");
     let bad = temp_csv("nothing.csv", "a,b\n1,2\n");
     let o = kidym(&["ik", "models/welder.toml", "--poses", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("x,y,z,qw,qx,qy,qz") && err.contains("K_x,K_y,K_z,E_x"), "{err}");
+    assert!(
+        err.contains("x,y,z,qw,qx,qy,qz") && err.contains("K_x,K_y,K_z,E_x"),
+        "{err}"
+    );
 }

@@ -16,9 +16,13 @@ kidym::model!("models/welder.toml");
 
 /// Largest position error (m) and rotation-matrix entry error between two poses.
 fn pose_error(a: &Pose<f64>, b: &Pose<f64>) -> (f64, f64) {
-    let dp = (0..3).map(|i| (a.position[i] - b.position[i]).abs()).fold(0.0, f64::max);
+    let dp = (0..3)
+        .map(|i| (a.position[i] - b.position[i]).abs())
+        .fold(0.0, f64::max);
     let (ra, rb) = (a.rotation(), b.rotation());
-    let dr = (0..9).map(|k| (ra[k / 3][k % 3] - rb[k / 3][k % 3]).abs()).fold(0.0, f64::max);
+    let dr = (0..9)
+        .map(|k| (ra[k / 3][k % 3] - rb[k / 3][k % 3]).abs())
+        .fold(0.0, f64::max);
     (dp, dr)
 }
 
@@ -106,11 +110,21 @@ fn poses_out_of_reach_are_reported_for_every_configuration() {
     let mut rng = Rng::new(8);
     for _ in 0..1000 {
         // 2.5 to 4 m from the base: beyond both arms' reach
-        let dir = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)];
+        let dir = [
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        ];
         let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
         let r = rng.range(2.5, 4.0);
-        let pose = Pose { position: dir.map(|d| d / n * r), orientation: [0.5, 0.5, 0.5, 0.5] };
-        for s in puma560::ik_all(&pose, &[0.0; 6]).iter().chain(welder::ik_all(&pose, &[0.0; 6]).iter()) {
+        let pose = Pose {
+            position: dir.map(|d| d / n * r),
+            orientation: [0.5, 0.5, 0.5, 0.5],
+        };
+        for s in puma560::ik_all(&pose, &[0.0; 6])
+            .iter()
+            .chain(welder::ik_all(&pose, &[0.0; 6]).iter())
+        {
             match s {
                 Err(IkError::OutOfReach { by, .. }) => assert!(*by > 0.0),
                 other => panic!("{pose:?} gave {other:?}"),
@@ -118,10 +132,16 @@ fn poses_out_of_reach_are_reported_for_every_configuration() {
         }
     }
     // The wrist point on axis 1 of the PUMA: inside the cylinder of its shoulder offset.
-    let pose = Pose { position: [0.0, 0.0, 1.0], orientation: [1.0, 0.0, 0.0, 0.0] };
+    let pose = Pose {
+        position: [0.0, 0.0, 1.0],
+        orientation: [1.0, 0.0, 0.0, 0.0],
+    };
     for s in puma560::ik_all(&pose, &[0.0; 6]) {
         match s {
-            Err(IkError::OutOfReach { boundary: Boundary::Shoulder, by }) => assert!((by - 0.15005).abs() < 1e-9, "{by}"),
+            Err(IkError::OutOfReach {
+                boundary: Boundary::Shoulder,
+                by,
+            }) => assert!((by - 0.15005).abs() < 1e-9, "{by}"),
             other => panic!("{other:?}"),
         }
     }
@@ -138,15 +158,29 @@ fn puma560_equals_robotics_toolbox_ikine_a_for_every_configuration() {
         .collect();
     let mut n = 0;
     let mut worst = 0.0_f64;
-    for r in csv::Reader::from_path("tests/data/puma560_rtb_ikine_a.csv").unwrap().records() {
+    for r in csv::Reader::from_path("tests/data/puma560_rtb_ikine_a.csv")
+        .unwrap()
+        .records()
+    {
         let r = r.unwrap();
         let row = &fk[r[0].parse::<usize>().unwrap()];
         let want: Vec<f64> = (2..8).map(|i| r[i].parse().unwrap()).collect();
-        let pose = Pose { position: [row[6], row[7], row[8]], orientation: [row[18], row[19], row[20], row[21]] };
-        let k = puma560::CONFIGURATIONS.iter().position(|c| *c == &r[1]).unwrap();
+        let pose = Pose {
+            position: [row[6], row[7], row[8]],
+            orientation: [row[18], row[19], row[20], row[21]],
+        };
+        let k = puma560::CONFIGURATIONS
+            .iter()
+            .position(|c| *c == &r[1])
+            .unwrap();
         let got = puma560::ik_all(&pose, &[0.0; 6])[k].unwrap();
         let d = angle_distance(&got, &want);
-        assert!(d < 1e-9, "pose {} config {}: {got:?} vs RTB {want:?}", &r[0], &r[1]);
+        assert!(
+            d < 1e-9,
+            "pose {} config {}: {got:?} vs RTB {want:?}",
+            &r[0],
+            &r[1]
+        );
         worst = worst.max(d);
         n += 1;
     }
@@ -182,7 +216,10 @@ fn three_points_that_are_not_the_tool_are_rejected() {
         other => panic!("{other:?}"),
     }
     let line = [[0.0, 0.0, 0.0], [0.35, 0.0, 0.0], [0.7, 0.0, 0.0]];
-    assert!(matches!(welder::tool_pose_from_points(&line), Err(IkError::Collinear { .. })));
+    assert!(matches!(
+        welder::tool_pose_from_points(&line),
+        Err(IkError::Collinear { .. })
+    ));
 }
 
 /// A smooth joint motion with its exact rates and accelerations.
@@ -209,14 +246,31 @@ fn jets_give_exact_joint_rates_and_accelerations() {
         // which configuration the motion is in
         let fpose = puma560::forward_kinematics(&q0);
         let sols = puma560::ik_all(&fpose, &q0);
-        let Some(c) = sols.iter().position(|s| s.is_ok_and(|s| angle_distance(&s, &q0) < 1e-8)) else { continue };
+        let Some(c) = sols
+            .iter()
+            .position(|s| s.is_ok_and(|s| angle_distance(&s, &q0) < 1e-8))
+        else {
+            continue;
+        };
         let sol = match puma560::ik_all(&pose, &q0)[c] {
             Ok(s) => s,
             Err(e) => panic!("t = {t}: {e}"),
         };
         for i in 0..6 {
-            assert!((sol[i].d1 - qj[i].d1).abs() < 1e-9 * (1.0 + qj[i].d1.abs()), "q̇{} at t = {t}: {} vs {}", i + 1, sol[i].d1, qj[i].d1);
-            assert!((sol[i].d2 - qj[i].d2).abs() < 1e-8 * (1.0 + qj[i].d2.abs()), "q̈{} at t = {t}: {} vs {}", i + 1, sol[i].d2, qj[i].d2);
+            assert!(
+                (sol[i].d1 - qj[i].d1).abs() < 1e-9 * (1.0 + qj[i].d1.abs()),
+                "q̇{} at t = {t}: {} vs {}",
+                i + 1,
+                sol[i].d1,
+                qj[i].d1
+            );
+            assert!(
+                (sol[i].d2 - qj[i].d2).abs() < 1e-8 * (1.0 + qj[i].d2.abs()),
+                "q̈{} at t = {t}: {} vs {}",
+                i + 1,
+                sol[i].d2,
+                qj[i].d2
+            );
         }
         // J(q) q̇ equals the tool's twist: v = ṗ, ω = 2 (q̇ ⊗ q̄)
         let j = puma560::jacobian(&q0);
@@ -228,10 +282,21 @@ fn jets_give_exact_joint_rates_and_accelerations() {
             2.0 * (-dw * y + dx * z + dy * w - dz * x),
             2.0 * (-dw * z - dx * y + dy * x + dz * w),
         ];
-        let twist = [pose.position[0].d1, pose.position[1].d1, pose.position[2].d1, omega[0], omega[1], omega[2]];
+        let twist = [
+            pose.position[0].d1,
+            pose.position[1].d1,
+            pose.position[2].d1,
+            omega[0],
+            omega[1],
+            omega[2],
+        ];
         for r in 0..6 {
             let jq: f64 = (0..6).map(|c| j[r][c] * qd[c]).sum();
-            assert!((jq - twist[r]).abs() < 1e-9, "row {r} at t = {t}: J q̇ = {jq}, twist {}", twist[r]);
+            assert!(
+                (jq - twist[r]).abs() < 1e-9,
+                "row {r} at t = {t}: J q̇ = {jq}, twist {}",
+                twist[r]
+            );
         }
         rows += 1;
     }
@@ -245,7 +310,10 @@ fn jet_rates_agree_with_central_differences_along_a_tool_motion() {
         let (s, c) = (t * 0.8).sin_cos();
         let half = t * 0.3;
         let (hs, hc) = half.sin_cos();
-        Pose { position: [c * 0.1 + 0.45, s * 0.1 - 0.15, t * 0.05 + 0.4], orientation: [hc, Jet::constant(0.0), Jet::constant(0.0), hs] }
+        Pose {
+            position: [c * 0.1 + 0.45, s * 0.1 - 0.15, t * 0.05 + 0.4],
+            orientation: [hc, Jet::constant(0.0), Jet::constant(0.0), hs],
+        }
     };
     let h = 1e-5;
     let mut hint = [0.0; 6];
@@ -261,8 +329,16 @@ fn jet_rates_agree_with_central_differences_along_a_tool_motion() {
         for i in 0..6 {
             let fd1 = (qp[i] - qm[i]) / (2.0 * h);
             let fd2 = (qp[i] - 2.0 * q0[i] + qm[i]) / (h * h);
-            assert!((qj[i].d1 - fd1).abs() < 1e-6 * (1.0 + fd1.abs()), "q̇{i} at {t}: {} vs {fd1}", qj[i].d1);
-            assert!((qj[i].d2 - fd2).abs() < 1e-3 * (1.0 + fd2.abs()), "q̈{i} at {t}: {} vs {fd2}", qj[i].d2);
+            assert!(
+                (qj[i].d1 - fd1).abs() < 1e-6 * (1.0 + fd1.abs()),
+                "q̇{i} at {t}: {} vs {fd1}",
+                qj[i].d1
+            );
+            assert!(
+                (qj[i].d2 - fd2).abs() < 1e-3 * (1.0 + fd2.abs()),
+                "q̈{i} at {t}: {} vs {fd2}",
+                qj[i].d2
+            );
         }
         hint = qj.map(|x| x.v);
     }
@@ -276,15 +352,34 @@ fn welder_free_puma_ik(p: &Pose<Jet>, hint: &[f64; 6]) -> [Jet; 6] {
 #[test]
 fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
     // q5 passes through 0 (axes 4 and 6 aligned) while the other joints move too.
-    let law = |t: f64| [0.3 + 0.2 * t, 0.5, -1.2 + 0.1 * t, 0.7 - 0.3 * t, t, -0.4 + 0.5 * t];
+    let law = |t: f64| {
+        [
+            0.3 + 0.2 * t,
+            0.5,
+            -1.2 + 0.1 * t,
+            0.7 - 0.3 * t,
+            t,
+            -0.4 + 0.5 * t,
+        ]
+    };
     let steps = 400;
     let mut prev = law(-0.2);
     // the configuration the law starts in, and its wrist-flipped twin
     let start = puma560::ik_all(&puma560::forward_kinematics(&prev), &prev);
-    let c = start.iter().position(|s| s.is_ok_and(|s| angle_distance(&s, &prev) < 1e-9)).expect("the law is a solution");
+    let c = start
+        .iter()
+        .position(|s| s.is_ok_and(|s| angle_distance(&s, &prev) < 1e-9))
+        .expect("the law is a solution");
     let name = puma560::CONFIGURATIONS[c];
-    let twin_name = format!("{}{}", &name[..2], if name.ends_with('n') { 'f' } else { 'n' });
-    let twin = puma560::CONFIGURATIONS.iter().position(|n| *n == twin_name).unwrap();
+    let twin_name = format!(
+        "{}{}",
+        &name[..2],
+        if name.ends_with('n') { 'f' } else { 'n' }
+    );
+    let twin = puma560::CONFIGURATIONS
+        .iter()
+        .position(|n| *n == twin_name)
+        .unwrap();
     let mut max_step = 0.0_f64;
     let mut hit_singular = false;
     for k in 0..=steps {
@@ -299,7 +394,9 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
         let next = nearest(&prev, cands.iter().filter_map(|c| c.ok())).expect("a solution");
         let (dp, dr) = pose_error(&puma560::forward_kinematics(&next), &pose);
         assert!(dp < 1e-10 && dr < 1e-10, "t = {t}: {dp:e} {dr:e}");
-        let step = (0..6).map(|i| (next[i] - prev[i]).abs()).fold(0.0, f64::max);
+        let step = (0..6)
+            .map(|i| (next[i] - prev[i]).abs())
+            .fold(0.0, f64::max);
         max_step = max_step.max(step);
         prev = next;
     }
@@ -309,13 +406,23 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
     // at the singular pose itself, the free angle is the hint
     let q = law(0.0);
     let s = puma560::ik_all(&puma560::forward_kinematics(&q), &q)[c].unwrap();
-    assert!((s[3] - q[3]).abs() < 1e-12, "q4 = {} vs hint {}", s[3], q[3]);
+    assert!(
+        (s[3] - q[3]).abs() < 1e-12,
+        "q4 = {} vs hint {}",
+        s[3],
+        q[3]
+    );
 }
 
 #[test]
 fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
-    let c = kidym::compiler::compile_file(std::path::Path::new("tests/data/puma560_near_pieper.toml")).unwrap();
-    assert!(c.ik.as_ref().unwrap().refine, "the wrist misses by 3 mm: refinement is on");
+    let c =
+        kidym::compiler::compile_file(std::path::Path::new("tests/data/puma560_near_pieper.toml"))
+            .unwrap();
+    assert!(
+        c.ik.as_ref().unwrap().refine,
+        "the wrist misses by 3 mm: refinement is on"
+    );
     let m = Interpreted::new(c);
     let mut rng = Rng::new(77);
     let mut worst = 0.0_f64;
@@ -328,15 +435,27 @@ fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
         // generic poses: every idealised solution lies well inside its reach (next to a
         // boundary where two branches merge, the 3 mm offset can remove a branch)
         let raw = m.call("ik_all", &[&p, &[0.0; 6]]).unwrap();
-        if !raw.chunks(12).all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2)) {
+        if !raw
+            .chunks(12)
+            .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
+        {
             continue;
         }
         poses += 1;
-        let pose = Pose { position: [p[0], p[1], p[2]], orientation: [p[3], p[4], p[5], p[6]] };
+        let pose = Pose {
+            position: [p[0], p[1], p[2]],
+            orientation: [p[3], p[4], p[5], p[6]],
+        };
         for k in 0..8 {
-            let (s, report) = m.ik_report(k, &pose, &[0.0; 6]).unwrap().unwrap_or_else(|e| panic!("config {k} at {q:?}: {e}"));
+            let (s, report) = m
+                .ik_report(k, &pose, &[0.0; 6])
+                .unwrap()
+                .unwrap_or_else(|e| panic!("config {k} at {q:?}: {e}"));
             let f = m.call("forward_kinematics", &[&s[..]]).unwrap();
-            let got = Pose { position: [f[0], f[1], f[2]], orientation: [f[3], f[4], f[5], f[6]] };
+            let got = Pose {
+                position: [f[0], f[1], f[2]],
+                orientation: [f[3], f[4], f[5], f[6]],
+            };
             let (dp, dr) = pose_error(&got, &pose);
             assert!(dp < 1e-10 && dr < 1e-10, "config {k}: {dp:e} {dr:e}");
             let report = report.expect("refined");
@@ -347,14 +466,20 @@ fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
     }
     eprintln!("near-Pieper: worst {worst:.1e}, at most {most} Newton iterations");
     // without enough tolerance the model is refused, with the size of the miss
-    let text = std::fs::read_to_string("tests/data/puma560_near_pieper.toml").unwrap().replace("tolerance = 0.01", "tolerance = 0.001");
-    let err = kidym::compiler::compile("near.toml", &text).unwrap_err().render();
+    let text = std::fs::read_to_string("tests/data/puma560_near_pieper.toml")
+        .unwrap()
+        .replace("tolerance = 0.01", "tolerance = 0.001");
+    let err = kidym::compiler::compile("near.toml", &text)
+        .unwrap_err()
+        .render();
     assert!(err.contains("miss each other by 3.000e-3 m"), "{err}");
 }
 
 #[test]
 fn interpreter_ik_equals_generated_bit_for_bit() {
-    let m = Interpreted::new(kidym::compiler::compile_file(std::path::Path::new("models/puma560.toml")).unwrap());
+    let m = Interpreted::new(
+        kidym::compiler::compile_file(std::path::Path::new("models/puma560.toml")).unwrap(),
+    );
     let mut rng = Rng::new(4);
     for _ in 0..2000 {
         let q = random_q(&mut rng, &puma560::RANGES);
@@ -371,10 +496,68 @@ fn interpreter_ik_equals_generated_bit_for_bit() {
         for (a, b) in a.iter().zip(&b) {
             if let (Ok(a), Ok(b)) = (a, b) {
                 for i in 0..6 {
-                    assert_eq!([a[i].v, a[i].d1, a[i].d2].map(f64::to_bits), [b[i].v, b[i].d1, b[i].d2].map(f64::to_bits));
+                    assert_eq!(
+                        [a[i].v, a[i].d1, a[i].d2].map(f64::to_bits),
+                        [b[i].v, b[i].d1, b[i].d2].map(f64::to_bits)
+                    );
                 }
             }
         }
     }
     let _ = Scalar::value(0.0);
+}
+
+#[test]
+fn accurate_next_to_the_wrist_singularity() {
+    let mut rng = Rng::new(91);
+    for k in 3..=12 {
+        for _ in 0..200 {
+            let mut q = random_q(&mut rng, &puma560::RANGES);
+            q[4] = if rng.chance(0.5) { 1.0 } else { -1.0 } * 10f64.powi(-k);
+            let pose = puma560::forward_kinematics(&q);
+            for (c, s) in puma560::ik_all(&pose, &q).iter().enumerate() {
+                let s = s.unwrap_or_else(|e| panic!("q5 = 1e-{k}: {e}"));
+                let (dp, dr) = pose_error(&puma560::forward_kinematics(&s), &pose);
+                assert!(
+                    dp < 1e-10 && dr < 1e-10,
+                    "q5 = 1e-{k}, {}: FK(IK) off by {dp:e} m, {dr:e}",
+                    puma560::CONFIGURATIONS[c]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn an_arm_without_shoulder_offset_is_solved_in_every_configuration() {
+    let c = kidym::compiler::compile_file(std::path::Path::new(
+        "tests/data/arm_without_shoulder_offset.toml",
+    ))
+    .unwrap();
+    let m = Interpreted::new(c);
+    let mut rng = Rng::new(12);
+    let mut n = 0;
+    while n < 500 {
+        let q = random_q(&mut rng, &puma560::RANGES);
+        let p = m.call("forward_kinematics", &[&q[..]]).unwrap();
+        let pose = Pose {
+            position: [p[0], p[1], p[2]],
+            orientation: [p[3], p[4], p[5], p[6]],
+        };
+        let sols = m.ik_all(&pose, &[0.0; 6]).unwrap();
+        let mut found = false;
+        for s in &sols {
+            let s = s.unwrap();
+            let f = m.call("forward_kinematics", &[&s[..]]).unwrap();
+            let got = Pose {
+                position: [f[0], f[1], f[2]],
+                orientation: [f[3], f[4], f[5], f[6]],
+            };
+            let (dp, dr) = pose_error(&got, &pose);
+            assert!(dp < 1e-10 && dr < 1e-10, "{dp:e} {dr:e}");
+            found |= angle_distance(&s, &q) < 1e-8;
+        }
+        assert!(found);
+        n += 1;
+    }
 }

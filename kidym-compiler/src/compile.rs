@@ -228,7 +228,11 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
         tw,
     ));
     let acc: Vec<ExprId> = m.body_twists(true).into_iter().flatten().collect();
-    let jac: Vec<ExprId> = if nb > 0 { m.tool_jacobian(tool).into_iter().flatten().collect() } else { Vec::new() };
+    let jac: Vec<ExprId> = if nb > 0 {
+        m.tool_jacobian(tool).into_iter().flatten().collect()
+    } else {
+        Vec::new()
+    };
     out.push((
         "jacobian",
         format!("Geometric Jacobian of the tool body `{tool_name}`'s frame: rows vx, vy, vz, ωx, ωy, ωz (absolute frame), one column per coordinate, so that the tool's twist is `J(q) q̇`."),

@@ -110,7 +110,8 @@ pub const RAW: usize = 12;
 /// A reach margin above this (m, or cosine units) is out of reach; below, on the boundary.
 pub const REACH_TOLERANCE: f64 = 1e-12;
 
-/// Rates above these (rad/s, rad/s²) are taken as a singularity blowing up.
+/// Rates and accelerations above these (rad/s, rad/s²) are taken as a singularity
+/// blowing up.
 pub const MAX_RATE: [f64; 2] = [1e6, 1e12];
 
 /// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
@@ -119,7 +120,12 @@ pub const MAX_RATE: [f64; 2] = [1e6, 1e12];
 /// idealised wrist) is out of reach. Angles are moved by multiples of 2π into `ranges`
 /// where they fit, as near to `hint` as possible (so a motion stays continuous), else as
 /// near to `hint` as possible.
-pub fn finish<S: Scalar>(raw: &[S; RAW], ranges: &[Option<(f64, f64)>; 6], hint: &[f64; 6], reach_tolerance: f64) -> Result<[S; 6], IkError> {
+pub fn finish<S: Scalar>(
+    raw: &[S; RAW],
+    ranges: &[Option<(f64, f64)>; 6],
+    hint: &[f64; 6],
+    reach_tolerance: f64,
+) -> Result<[S; 6], IkError> {
     let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     for (k, b) in boundaries.iter().enumerate() {
         let by = raw[6 + k].value();
@@ -129,8 +135,9 @@ pub fn finish<S: Scalar>(raw: &[S; RAW], ranges: &[Option<(f64, f64)>; 6], hint:
     }
     let mut q = [raw[0]; 6];
     for i in 0..6 {
-        let rate = raw[i].rate_magnitude();
-        if rate > MAX_RATE[0] {
+        let rates = raw[i].rates();
+        if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
+            let rate = rates[0].max(rates[1]);
             // the boundary whose spread is smallest
             let k = (0..3)
                 .min_by(|&a, &b| raw[9 + a].value().total_cmp(&raw[9 + b].value()))
@@ -171,7 +178,11 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
 #[inline]
 fn round(x: f64) -> f64 {
     const MAGIC: f64 = 6_755_399_441_055_744.0;
-    if x.abs() < 2_251_799_813_685_248.0 { (x + MAGIC) - MAGIC } else { x }
+    if x.abs() < 2_251_799_813_685_248.0 {
+        (x + MAGIC) - MAGIC
+    } else {
+        x
+    }
 }
 
 #[inline]
@@ -190,11 +201,11 @@ fn ceil(x: f64) -> f64 {
 /// disagreement (m) and the sine of the triangle's angle.
 pub fn pose_from_points<S: Scalar>(raw: &[S; 9], tolerance: f64) -> Result<Pose<S>, IkError> {
     let sine = raw[8].value();
-    if !(sine > 1e-6) {
+    if sine.is_nan() || sine <= 1e-6 {
         return Err(IkError::Collinear { sine });
     }
     let by = raw[7].value();
-    if !(by <= tolerance) {
+    if by.is_nan() || by > tolerance {
         return Err(IkError::NotRigid { by });
     }
     Ok(Pose {
@@ -223,7 +234,7 @@ pub fn refine<S: Scalar>(
     jacobian: impl Fn(&[S; 6]) -> [[S; 6]; 6],
     max_iterations: usize,
 ) -> Result<([S; 6], Refinement), IkError> {
-    let extra = if q[0].rate_magnitude() == 0.0 && target.position[0].rate_magnitude() == 0.0 {
+    let extra = if q[0].rates() == [0.0; 2] && target.position[0].rates() == [0.0; 2] {
         0
     } else {
         2
@@ -239,16 +250,16 @@ pub fn refine<S: Scalar>(
         if converged_at.is_none() && residual < 1e-13 {
             converged_at = Some(it);
         }
-        if let Some(c) = converged_at {
-            if it >= c + extra {
-                return Ok((
-                    q,
-                    Refinement {
-                        iterations: it as u32,
-                        residual,
-                    },
-                ));
-            }
+        if let Some(c) = converged_at
+            && it >= c + extra
+        {
+            return Ok((
+                q,
+                Refinement {
+                    iterations: it as u32,
+                    residual,
+                },
+            ));
         }
         let Some(dq) = solve6(jacobian(&q), e) else {
             break;
@@ -299,17 +310,20 @@ pub fn solve6<S: Scalar>(mut a: [[S; 6]; 6], mut b: [S; 6]) -> Option<[S; 6]> {
     for col in 0..6 {
         let p = (col..6)
             .max_by(|&i, &j| a[i][col].value().abs().total_cmp(&a[j][col].value().abs()))?;
-        if !(a[p][col].value().abs() > 1e-300) {
+        let pivot = a[p][col].value().abs();
+        if pivot.is_nan() || pivot <= 1e-300 {
             return None;
         }
         a.swap(col, p);
         b.swap(col, p);
-        for row in col + 1..6 {
-            let f = a[row][col] / a[col][col];
-            for k in col..6 {
-                a[row][k] = a[row][k] - f * a[col][k];
+        let (top, rest) = a.split_at_mut(col + 1);
+        let pivot_row = &top[col];
+        for (k, row) in rest.iter_mut().enumerate() {
+            let f = row[col] / pivot_row[col];
+            for (x, p) in row.iter_mut().zip(pivot_row).skip(col) {
+                *x = *x - f * *p;
             }
-            b[row] = b[row] - f * b[col];
+            b[col + 1 + k] = b[col + 1 + k] - f * b[col];
         }
     }
     let mut x = b;
@@ -326,14 +340,19 @@ pub fn solve6<S: Scalar>(mut a: [[S; 6]; 6], mut b: [S; 6]) -> Option<[S; 6]> {
 /// Among candidate joint vectors, the one nearest to `previous` once each angle is moved by
 /// whole turns toward it — how a motion stays continuous where branches meet (at the wrist
 /// singularity the path continues in the other wrist branch). Returns it unwrapped.
-pub fn nearest<S: Scalar>(previous: &[f64; 6], candidates: impl IntoIterator<Item = [S; 6]>) -> Option<[S; 6]> {
+pub fn nearest<S: Scalar>(
+    previous: &[f64; 6],
+    candidates: impl IntoIterator<Item = [S; 6]>,
+) -> Option<[S; 6]> {
     let mut best: Option<([S; 6], f64)> = None;
     for c in candidates {
         let u: [S; 6] = core::array::from_fn(|i| {
             let v = c[i].value();
             c[i].shifted(unwrap_near(v, previous[i]) - v)
         });
-        let d: f64 = (0..6).map(|i| (u[i].value() - previous[i]).abs()).fold(0.0, f64::max);
+        let d: f64 = (0..6)
+            .map(|i| (u[i].value() - previous[i]).abs())
+            .fold(0.0, f64::max);
         if best.as_ref().is_none_or(|b| d < b.1) {
             best = Some((u, d));
         }
@@ -352,7 +371,19 @@ mod tests {
 
     #[test]
     fn rounding_without_libm() {
-        for &x in &[0.0, 0.4, 0.5, 1.5, 2.5, -0.5, -1.5, -2.7, 3.2, 1e15 + 0.5, -7.0] {
+        for &x in &[
+            0.0,
+            0.4,
+            0.5,
+            1.5,
+            2.5,
+            -0.5,
+            -1.5,
+            -2.7,
+            3.2,
+            1e15 + 0.5,
+            -7.0,
+        ] {
             assert_eq!(round(x), libm::rint(x), "{x}");
             assert_eq!(floor(x), libm::floor(x), "{x}");
             assert_eq!(ceil(x), libm::ceil(x), "{x}");

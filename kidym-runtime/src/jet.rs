@@ -373,11 +373,13 @@ impl Scalar for Jet {
         }
     }
     #[inline]
-    fn rate_magnitude(self) -> f64 {
-        if self.d1.is_finite() && self.d2.is_finite() {
-            self.d1.abs().max(self.d2.abs())
-        } else {
-            f64::INFINITY
-        }
+    fn rates(self) -> [f64; 2] {
+        [self.d1, self.d2].map(|d| {
+            if d.is_finite() {
+                d.abs()
+            } else {
+                f64::INFINITY
+            }
+        })
     }
 }

@@ -64,10 +64,11 @@ pub trait Scalar:
     fn sign(self) -> Self;
     /// `self` raised to a real power.
     fn powf(self, e: Self) -> Self;
-    /// The largest magnitude among the time derivatives the number carries (0 for `f64`),
-    /// or infinity if one is not finite: how callers notice rates blowing up.
-    fn rate_magnitude(self) -> f64 {
-        0.0
+    /// The magnitudes of the first and second time derivatives the number carries
+    /// (`[0, 0]` for `f64`), infinite where one is not finite: how callers notice rates
+    /// blowing up.
+    fn rates(self) -> [f64; 2] {
+        [0.0; 2]
     }
     /// The number with its value moved by `c` and its derivatives kept.
     fn shifted(self, c: f64) -> Self {

@@ -119,9 +119,18 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             let n = Literal::usize_unsuffixed(n);
             (quote!([[S; #n]; 6]), quote!([#(#rows),*]))
         }
-        Shape::Ik { refine } => {
-            let finish = ik_finish(runtime, &outs, refine);
+        Shape::Ik { refine: false } => {
+            let finish = ik_finish(runtime, &outs, false);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
+        }
+        // Refined: the straight-line code reports what Newton did; a wrapper drops it.
+        Shape::Ik { refine: true } => {
+            let finish = quote!(#runtime::ik::finish(&[#(#outs),*], &RANGES, hint, IK_REACH_TOLERANCE)
+                .and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS)));
+            (
+                quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
+                finish,
+            )
         }
         Shape::IkAll { n, refine } => {
             let items = outs
@@ -138,6 +147,27 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             quote!(#runtime::ik::pose_from_points(&[#(#outs),*], POINT_TOLERANCE)),
         ),
     };
+    if let Shape::Ik { refine: true } = f.shape {
+        let refined = format_ident!("{}_refined", f.name);
+        let refined_doc = format!(
+            " {} With the iterations and final residual of the Newton refinement (the robot's wrist axes miss Pieper's condition slightly).",
+            f.doc
+        );
+        return quote! {
+            #[doc = #refined_doc]
+            #[inline]
+            pub fn #refined<S: #runtime::Scalar>(#(#params),*) -> #ret {
+                #destructure
+                #(#body)*
+                #value
+            }
+            #[doc = #doc]
+            #[inline]
+            pub fn #name<S: #runtime::Scalar>(pose: &#runtime::Pose<S>, hint: &[f64; #dof]) -> Result<[S; 6], #runtime::ik::IkError> {
+                #refined(pose, hint).map(|(q, _)| q)
+            }
+        };
+    }
     quote! {
         #[doc = #doc]
         #[inline]

@@ -5,6 +5,9 @@ use kidym_runtime::ik::{self, IkError};
 use kidym_runtime::{Pose, Scalar};
 use std::cell::RefCell;
 
+/// A configuration's joint values with what Newton refinement did (`None`: analytic).
+pub type Reported<S> = Result<([S; 6], Option<ik::Refinement>), IkError>;
+
 /// A compiled model evaluated by the interpreter.
 ///
 /// ```
@@ -148,33 +151,60 @@ impl Interpreted {
 
     /// [`Interpreted::ik`] with what Newton refinement did (`None`: the model's wrist is
     /// spherical and the solution is analytic).
-    pub fn ik_report<S: Scalar>(&self, config: usize, pose: &Pose<S>, hint: &[f64; 6]) -> Option<Result<([S; 6], Option<ik::Refinement>), IkError>> {
+    pub fn ik_report<S: Scalar>(
+        &self,
+        config: usize,
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Option<Reported<S>> {
         let name = format!("ik_{}", self.configurations().get(config)?);
         let hint_s = hint.map(S::cst);
         let raw = self.run_generic(&name, &[&pose.to_array(), &hint_s])?;
         Some(self.finish_report(&raw, pose, hint))
     }
 
-    fn finish<S: Scalar>(&self, raw: &[S], pose: &Pose<S>, hint: &[f64; 6]) -> Result<[S; 6], IkError> {
+    fn finish<S: Scalar>(
+        &self,
+        raw: &[S],
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Result<[S; 6], IkError> {
         self.finish_report(raw, pose, hint).map(|(q, _)| q)
     }
 
-    fn finish_report<S: Scalar>(&self, raw: &[S], pose: &Pose<S>, hint: &[f64; 6]) -> Result<([S; 6], Option<ik::Refinement>), IkError> {
+    fn finish_report<S: Scalar>(
+        &self,
+        raw: &[S],
+        pose: &Pose<S>,
+        hint: &[f64; 6],
+    ) -> Result<([S; 6], Option<ik::Refinement>), IkError> {
         let m = &self.compiled.model;
-        let ranges: [Option<(f64, f64)>; 6] = std::array::from_fn(|i| m.coordinates.get(i).and_then(|c| c.range));
+        let ranges: [Option<(f64, f64)>; 6] =
+            std::array::from_fn(|i| m.coordinates.get(i).and_then(|c| c.range));
         let raw: [S; ik::RAW] = std::array::from_fn(|i| raw[i]);
-        let tol = self.compiled.ik.as_ref().map_or(ik::REACH_TOLERANCE, |ik| ik.reach_tolerance());
+        let tol = self
+            .compiled
+            .ik
+            .as_ref()
+            .map_or(ik::REACH_TOLERANCE, |ik| ik.reach_tolerance());
         let q = ik::finish(&raw, &ranges, hint, tol)?;
         if !self.compiled.ik.as_ref().is_some_and(|ik| ik.refine) {
             return Ok((q, None));
         }
         let iterations = m.ik.as_ref().map_or(30, |s| s.max_iterations);
         let fk = |q: &[S; 6]| {
-            let p = self.run_generic("forward_kinematics", &[&q[..]]).unwrap_or_else(|| vec![S::cst(0.0); 7]);
-            Pose { position: [p[0], p[1], p[2]], orientation: [p[3], p[4], p[5], p[6]] }
+            let p = self
+                .run_generic("forward_kinematics", &[&q[..]])
+                .unwrap_or_else(|| vec![S::cst(0.0); 7]);
+            Pose {
+                position: [p[0], p[1], p[2]],
+                orientation: [p[3], p[4], p[5], p[6]],
+            }
         };
         let jac = |q: &[S; 6]| {
-            let j = self.run_generic("jacobian", &[&q[..]]).unwrap_or_else(|| vec![S::cst(0.0); 36]);
+            let j = self
+                .run_generic("jacobian", &[&q[..]])
+                .unwrap_or_else(|| vec![S::cst(0.0); 36]);
             std::array::from_fn(|r| std::array::from_fn(|c| j[6 * r + c]))
         };
         ik::refine(q, pose, fk, jac, iterations).map(|(q, r)| (q, Some(r)))

@@ -6,7 +6,8 @@
 //! - **shoulder** `right` / `left`: looking along the arm's reach (from axis 1 toward the
 //!   wrist point, across "up"), the shoulder offset — the wrist point's distance from
 //!   axis 1 along axis 2 — lies to the right / left. "Up" is axis 1, pointing against
-//!   gravity.
+//!   gravity. For an arm without shoulder offset: axis 2, directed as the model gives it,
+//!   points to the right / left of the reach.
 //! - **elbow** `up` / `down`: the elbow (axis 3) lies above / below the line from the
 //!   shoulder (axis 2) to the wrist point, "above" measured in the arm's plane toward "up"
 //!   when the arm reaches forward, and turning with the arm (so it does not change when the
@@ -74,7 +75,13 @@ pub fn classify(arm: &Arm, theta: &[f64; 3]) -> (Option<Shoulder>, Option<Elbow>
     let fwd = scale(horizontal, 1.0 / hn);
     let right_dir = cross(fwd, up);
     let lateral = dot(rel, a2);
-    let side = dot(right_dir, a2) * lateral;
+    // With a shoulder offset its side names the shoulder; without one (most KUKA, ABB,
+    // Fanuc arms) the direction of axis 2 as the model gives it does.
+    let side = if arm.shoulder_offset().abs() > 1e-9 {
+        dot(right_dir, a2) * lateral
+    } else {
+        dot(right_dir, a2)
+    };
     let shoulder = if side.abs() < 1e-9 {
         None
     } else if side > 0.0 {

@@ -72,23 +72,23 @@ fn joint_rotation(g: &mut Graph, arm: &Arm, i: usize, a: &Angle) -> M3 {
 /// wrist branch is the other one turned by half turns — (θ4 + π, 2φ5 − θ5, θ6 + π) — and
 /// costs no trigonometric call of its own.
 pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Signs) -> Solution {
-    if signs.wrist == 1 {
-        if let Some(phi5) = arm.wrist_flip() {
-            let base = solve_direct(g, arm, rt, pt, hint, Signs { wrist: -1, ..signs });
-            let pi = g.cst(std::f64::consts::PI);
-            let t4 = g.add(base.theta4_regular, pi);
-            let t4 = g.select(base.regular, t4, hint);
-            let phi = g.cst(2.0 * phi5);
-            let t5 = g.sub(phi, base.theta[4]);
-            let t6 = g.add(base.theta[5], pi);
-            let t6 = g.select(base.regular, t6, base.theta[5]);
-            let mut theta = base.theta;
-            theta[3] = t4;
-            theta[4] = t5;
-            theta[5] = t6;
-            let q = [0, 1, 2, 3, 4, 5].map(|i| g.scale(arm.scale[i], theta[i]));
-            return Solution { q, theta, ..base };
-        }
+    if signs.wrist == 1
+        && let Some(phi5) = arm.wrist_flip()
+    {
+        let base = solve_direct(g, arm, rt, pt, hint, Signs { wrist: -1, ..signs });
+        let pi = g.cst(std::f64::consts::PI);
+        let t4 = g.add(base.theta4_regular, pi);
+        let t4 = g.select(base.regular, t4, hint);
+        let phi = g.cst(2.0 * phi5);
+        let t5 = g.sub(phi, base.theta[4]);
+        let t6 = g.add(base.theta[5], pi);
+        let t6 = g.select(base.regular, t6, base.theta[5]);
+        let mut theta = base.theta;
+        theta[3] = t4;
+        theta[4] = t5;
+        theta[5] = t6;
+        let q = [0, 1, 2, 3, 4, 5].map(|i| g.scale(arm.scale[i], theta[i]));
+        return Solution { q, theta, ..base };
     }
     solve_direct(g, arm, rt, pt, hint, signs)
 }
@@ -107,7 +107,7 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
     let rel = spatial::vsub(g, w, c1p);
     let w1 = spatial::cmv(g, &transpose(&c1.r), rel);
     let a2 = cmv(&c2.r, u2);
-    let d2 = cdot(a2, c2.p) + cdot(u2, c3.p) + cdot(cmv(&transpose(&c3.r), u2), arm.w3);
+    let d2 = arm.shoulder_offset();
     let a2v = spatial::vconst(g, a2);
     let d2e = g.cst(d2);
     let shoulder = circle_plane(g, w1, u1, a2v, d2e, f64::from(signs.shoulder));

@@ -292,16 +292,38 @@ impl Arm {
         let phi = b.atan2(a);
         let rot = |a: f64, b: f64, c: f64| {
             let r = |u: [f64; 3], x: f64| Iso::rotation(u, x);
-            Iso { p: [0.0; 3], ..c4 }.then(&r(u4, a)).then(&Iso { p: [0.0; 3], ..c5 }).then(&r(u5, b)).then(&Iso { p: [0.0; 3], ..c6 }).then(&r(u6, c))
+            Iso { p: [0.0; 3], ..c4 }
+                .then(&r(u4, a))
+                .then(&Iso { p: [0.0; 3], ..c5 })
+                .then(&r(u5, b))
+                .then(&Iso { p: [0.0; 3], ..c6 })
+                .then(&r(u6, c))
         };
         let samples = [(0.3, 0.7, -1.1), (-2.0, 2.5, 0.4), (1.4, -0.2, 2.9)];
         samples
             .iter()
             .all(|&(a, b, c)| {
-                let (x, y) = (rot(a, b, c), rot(a + std::f64::consts::PI, 2.0 * phi - b, c + std::f64::consts::PI));
+                let (x, y) = (
+                    rot(a, b, c),
+                    rot(
+                        a + std::f64::consts::PI,
+                        2.0 * phi - b,
+                        c + std::f64::consts::PI,
+                    ),
+                );
                 (0..3).all(|i| (0..3).all(|j| (x.r[i][j] - y.r[i][j]).abs() < 1e-12))
             })
             .then_some(phi)
+    }
+
+    /// The shoulder offset: the wrist point's fixed distance from axis 1 along axis 2 (the
+    /// constant of the joint-1 subproblem), m.
+    pub fn shoulder_offset(&self) -> f64 {
+        let [_, c2, c3, ..] = self.before;
+        let u2 = self.axis[1];
+        let a2 = c2.rotate(u2);
+        let c3t_u2 = [0, 1, 2].map(|i| (0..3).map(|k| c3.r[k][i] * u2[k]).sum::<f64>());
+        dot(a2, c2.p) + dot(u2, c3.p) + dot(c3t_u2, self.w3)
     }
 
     /// Whether the wrist axes miss each other (the analytic solution is then refined).

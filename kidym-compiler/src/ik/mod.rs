@@ -42,7 +42,11 @@ impl Ik {
     /// The reach margin above which a pose is out of reach: rounding for an exact wrist;
     /// ten times the wrist's miss where Newton refinement corrects the idealised wrist.
     pub fn reach_tolerance(&self) -> f64 {
-        if self.refine { (10.0 * self.arm.miss).max(kidym_runtime::ik::REACH_TOLERANCE) } else { kidym_runtime::ik::REACH_TOLERANCE }
+        if self.refine {
+            (10.0 * self.arm.miss).max(kidym_runtime::ik::REACH_TOLERANCE)
+        } else {
+            kidym_runtime::ik::REACH_TOLERANCE
+        }
     }
 }
 
@@ -77,12 +81,23 @@ pub fn derive_functions(
         let sh = c.shoulder.unwrap_or(zero_side);
         let (s, e) = map[sh as usize][matches!(c.elbow, Elbow::Down) as usize];
         let w = if c.wrist == Wrist::Flip { 1 } else { -1 };
-        names.push(c.name.clone());
-        signs.push(Signs {
+        let sg = Signs {
             shoulder: s,
             elbow: e,
             wrist: w,
-        });
+        };
+        if let Some(k) = signs.iter().position(|x| *x == sg) {
+            let open = if c.shoulder.is_none() {
+                &c.name
+            } else {
+                &names[k]
+            };
+            return Err(Diagnostic::new(format!("configurations `{}` and `{}` are the same", names[k], c.name), spec.span.clone())
+                .label("two names for one solution")
+                .help(format!("`{open}` leaves the shoulder open, which means the zero pose's side ({zero_side:?}); give each configuration a different combination of shoulder, elbow and wrist")));
+        }
+        names.push(c.name.clone());
+        signs.push(sg);
     }
     let refine = arm.needs_refinement();
     let mut functions = Vec::new();

@@ -135,5 +135,8 @@ pub fn circle_point(g: &mut Graph, k: [f64; 3], y: V3, x: V3) -> Turn {
     let cos = g.mul(p, inv);
     let sin = g.mul(q, inv);
     let theta = g.atan2(q, p);
-    Turn { angle: Angle { theta, cos, sin }, across }
+    Turn {
+        angle: Angle { theta, cos, sin },
+        across,
+    }
 }

@@ -15,50 +15,102 @@ const POSE: [&str; 7] = ["x", "y", "z", "qw", "qx", "qy", "qz"];
 pub fn ik(model: &Path, poses: &Path) -> Result<String, Failure> {
     let c = load(model)?;
     let Some(spec) = c.model.ik.as_ref() else {
-        return Err(Failure(format!("error: model `{}` has no [ik] section\n  = help: add [ik] with solver = \"spherical-wrist\" to derive inverse kinematics", c.model.name)));
+        return Err(Failure(format!(
+            "error: model `{}` has no [ik] section\n  = help: add [ik] with solver = \"spherical-wrist\" to derive inverse kinematics",
+            c.model.name
+        )));
     };
-    let point_names: Option<Vec<String>> = spec.points.map(|p| p.iter().map(|&i| c.model.points[i].name.clone()).collect());
+    let point_names: Option<Vec<String>> = spec
+        .points
+        .map(|p| p.iter().map(|&i| c.model.points[i].name.clone()).collect());
     let have = header(poses)?;
     let pose_cols: Vec<String> = POSE.iter().map(|s| s.to_string()).collect();
-    let point_cols: Option<Vec<String>> = point_names.as_ref().map(|n| n.iter().flat_map(|p| ["x", "y", "z"].map(|a| format!("{p}_{a}"))).collect());
-    let by_points = !pose_cols.iter().all(|c| have.contains(c)) && point_cols.as_ref().is_some_and(|p| p.iter().all(|c| have.contains(c)));
+    let point_cols: Option<Vec<String>> = point_names.as_ref().map(|n| {
+        n.iter()
+            .flat_map(|p| ["x", "y", "z"].map(|a| format!("{p}_{a}")))
+            .collect()
+    });
+    let by_points = !pose_cols.iter().all(|c| have.contains(c))
+        && point_cols
+            .as_ref()
+            .is_some_and(|p| p.iter().all(|c| have.contains(c)));
     let help = match &point_cols {
-        Some(p) => format!("give the tool pose as columns x,y,z,qw,qx,qy,qz, or the tool points as {}", p.join(",")),
+        Some(p) => format!(
+            "give the tool pose as columns x,y,z,qw,qx,qy,qz, or the tool points as {}",
+            p.join(",")
+        ),
         None => "give the tool pose as columns x,y,z,qw,qx,qy,qz".to_string(),
     };
-    let columns = if by_points { point_cols.clone().unwrap_or_default() } else { pose_cols };
+    let columns = if by_points {
+        point_cols.clone().unwrap_or_default()
+    } else {
+        pose_cols
+    };
     let rows = read_columns(poses, &columns, &help)?.rows;
-    let coords: Vec<&str> = c.model.coordinates.iter().map(|q| q.name.as_str()).collect();
+    let coords: Vec<&str> = c
+        .model
+        .coordinates
+        .iter()
+        .map(|q| q.name.as_str())
+        .collect();
     let interp = Interpreted::new(c.clone());
     let names = interp.configurations().to_vec();
     let mut hints = vec![[0.0; 6]; names.len()];
     let mut out = format!("pose,config,{},status\n", coords.join(","));
     for (r, row) in rows.iter().enumerate() {
         let pose = if by_points {
-            let pts = [[row[0], row[1], row[2]], [row[3], row[4], row[5]], [row[6], row[7], row[8]]];
+            let pts = [
+                [row[0], row[1], row[2]],
+                [row[3], row[4], row[5]],
+                [row[6], row[7], row[8]],
+            ];
             match interp.tool_pose_from_points(&pts) {
                 Some(Ok(p)) => p,
                 Some(Err(e)) => {
                     for n in &names {
-                        let _ = writeln!(out, "{r},{n},{}{}", ",".repeat(coords.len()), csv_text(&e.to_string()));
+                        let _ = writeln!(
+                            out,
+                            "{r},{n},{}{}",
+                            ",".repeat(coords.len()),
+                            csv_text(&e.to_string())
+                        );
                     }
                     continue;
                 }
                 None => return Err(Failure("error: the model has no three-point input".into())),
             }
         } else {
-            Pose { position: [row[0], row[1], row[2]], orientation: [row[3], row[4], row[5], row[6]] }
+            Pose {
+                position: [row[0], row[1], row[2]],
+                orientation: [row[3], row[4], row[5], row[6]],
+            }
         };
         for (k, n) in names.iter().enumerate() {
-            let result = interp.ik(k, &pose, &hints[k]).unwrap_or(Err(kidym::runtime::ik::IkError::Collinear { sine: 0.0 }));
+            let Some(result) = interp.ik_report(k, &pose, &hints[k]) else {
+                return Err(Failure(format!(
+                    "error: internal: no IK function for configuration `{n}`"
+                )));
+            };
             match result {
-                Ok(q) => {
+                Ok((q, report)) => {
                     hints[k] = q;
                     let vals: Vec<String> = q.iter().map(|&v| number(v)).collect();
-                    let _ = writeln!(out, "{r},{n},{},ok", vals.join(","));
+                    let status = match report {
+                        None => "ok".to_string(),
+                        Some(r) => format!(
+                            "ok (Newton: {} iterations, residual {:.1e})",
+                            r.iterations, r.residual
+                        ),
+                    };
+                    let _ = writeln!(out, "{r},{n},{},{}", vals.join(","), csv_text(&status));
                 }
                 Err(e) => {
-                    let _ = writeln!(out, "{r},{n},{}{}", ",".repeat(coords.len()), csv_text(&e.to_string()));
+                    let _ = writeln!(
+                        out,
+                        "{r},{n},{}{}",
+                        ",".repeat(coords.len()),
+                        csv_text(&e.to_string())
+                    );
                 }
             }
         }

@@ -20,7 +20,9 @@ pub fn header(path: &Path) -> Result<Vec<String>, Failure> {
         .trim(csv::Trim::All)
         .from_path(path)
         .map_err(|e| Failure(format!("error: cannot read `{file}`: {e}")))?;
-    let h = reader.headers().map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?;
+    let h = reader
+        .headers()
+        .map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?;
     Ok(h.iter().map(str::to_string).collect())
 }
 
