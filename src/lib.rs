@@ -26,3 +26,8 @@ pub use kidym_runtime as runtime;
 /// The compiler as a library (model files, symbolic engine, emission, interpreter).
 #[cfg(feature = "cli")]
 pub use kidym_compiler as compiler;
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
