@@ -561,3 +561,85 @@ fn an_arm_without_shoulder_offset_is_solved_in_every_configuration() {
         n += 1;
     }
 }
+
+#[test]
+fn puma560_equals_robotics_toolbox_ikine_a_at_the_named_poses() {
+    // tests/data/puma560_rtb_ikine_a_named.csv: RTB's ikine_a at qz, qn, qr, qs (rows 0..3
+    // of puma560_rtb_fkine.csv). Where the wrist is singular (q5 = 0) only q4 + q6 is
+    // determined; where RTB's own residual shows its answer misses the pose, it is skipped.
+    let fk: Vec<Vec<f64>> = csv::Reader::from_path("tests/data/puma560_rtb_fkine.csv")
+        .unwrap()
+        .records()
+        .map(|r| r.unwrap().iter().map(|c| c.parse().unwrap()).collect())
+        .collect();
+    let (mut compared, mut rtb_wrong) = (0, 0);
+    for r in csv::Reader::from_path("tests/data/puma560_rtb_ikine_a_named.csv").unwrap().records() {
+        let r = r.unwrap();
+        let row = &fk[r[0].parse::<usize>().unwrap()];
+        let pose = Pose { position: [row[6], row[7], row[8]], orientation: [row[18], row[19], row[20], row[21]] };
+        let want: Vec<f64> = (2..8).map(|i| r[i].parse().unwrap()).collect();
+        if r[9].parse::<f64>().unwrap() > 1e-20 {
+            rtb_wrong += 1;
+            continue;
+        }
+        let k = puma560::CONFIGURATIONS.iter().position(|c| *c == &r[1]).unwrap();
+        let got = puma560::ik_all(&pose, &[0.0; 6])[k].unwrap_or_else(|e| panic!("{} {}: {e}", &r[0], &r[1]));
+        let (dp, dr) = pose_error(&puma560::forward_kinematics(&got), &pose);
+        assert!(dp < 1e-10 && dr < 1e-10);
+        let wrap = |d: f64| {
+            let d = d.rem_euclid(2.0 * PI);
+            d.min(2.0 * PI - d)
+        };
+        for i in [0, 1, 2, 4] {
+            assert!(wrap(got[i] - want[i]) < 1e-9, "pose {} {}: q{} {} vs RTB {}", &r[0], &r[1], i + 1, got[i], want[i]);
+        }
+        if want[4].sin().abs() < 1e-9 {
+            // q4 and q6 turn about one line: only their sum (or difference) is fixed
+            let s = if want[4].cos() > 0.0 { 1.0 } else { -1.0 };
+            assert!(wrap((got[3] + s * got[5]) - (want[3] + s * want[5])) < 1e-9, "pose {} {}", &r[0], &r[1]);
+        } else {
+            assert!(wrap(got[3] - want[3]) < 1e-9 && wrap(got[5] - want[5]) < 1e-9, "pose {} {}: {got:?} vs {want:?}", &r[0], &r[1]);
+        }
+        compared += 1;
+    }
+    eprintln!("named poses: {compared} solutions compared, {rtb_wrong} RTB answers skipped (their residual shows they miss the pose)");
+    assert!(compared >= 24, "{compared}");
+}
+
+#[test]
+fn no_nan_for_any_pose() {
+    let mut rng = Rng::new(404);
+    for _ in 0..20_000 {
+        let scale = [0.0, 1e-9, 1.0, 1e3][rng.below(4)];
+        let pose = Pose {
+            position: [rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-1.0, 2.0)],
+            orientation: [0; 4].map(|_| rng.range(-1.0, 1.0) * scale),
+        };
+        for s in puma560::ik_all(&pose, &[0.0; 6]).iter().chain(welder::ik_all(&pose, &[0.0; 6]).iter()) {
+            if let Ok(q) = s {
+                assert!(q.iter().all(|x| x.is_finite()), "{pose:?}: {q:?}");
+            }
+        }
+        let pts = [[0; 3].map(|_| rng.range(-1.0, 1.0)), [0; 3].map(|_| rng.range(-1.0, 1.0)), [0; 3].map(|_| rng.range(-1.0, 1.0))];
+        if let Ok(p) = welder::tool_pose_from_points(&pts) {
+            assert!(p.to_array().iter().all(|x| x.is_finite()));
+        }
+    }
+}
+
+#[test]
+fn rates_at_the_stretched_elbow_are_reported_singular() {
+    // q3 where the PUMA's arm is straight (elbow spread 0), moving: the rates needed are
+    // unbounded there
+    let mut q = [0.4, 0.3, (0.0203_f64).atan2(0.4318) - PI / 2.0, 0.2, 0.6, 0.1];
+    let pose = puma560::forward_kinematics(&q.map(|x| Jet::new(x, 0.5, 0.0)));
+    let results = puma560::ik_all(&pose, &q);
+    assert!(
+        results.iter().any(|r| matches!(r, Err(IkError::Singular { boundary: Boundary::Elbow, .. }) | Err(IkError::OutOfReach { boundary: Boundary::Elbow, .. }))),
+        "{results:?}"
+    );
+    // away from it, the same motion has finite rates
+    q[2] -= 0.3;
+    let pose = puma560::forward_kinematics(&q.map(|x| Jet::new(x, 0.5, 0.0)));
+    assert!(puma560::ik_all(&pose, &q).iter().all(|r| r.is_ok()));
+}

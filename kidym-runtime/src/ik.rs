@@ -111,8 +111,9 @@ pub const RAW: usize = 12;
 pub const REACH_TOLERANCE: f64 = 1e-12;
 
 /// Rates and accelerations above these (rad/s, rad/s²) are taken as a singularity
-/// blowing up.
-pub const MAX_RATE: [f64; 2] = [1e6, 1e12];
+/// blowing up: two orders of magnitude beyond what any manipulator does (tens of rad/s,
+/// about a thousand rad/s²).
+pub const MAX_RATE: [f64; 2] = [1e3, 1e5];
 
 /// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
 /// elbow, wrist excess; shoulder, elbow, wrist spread). A margin above `reach_tolerance`

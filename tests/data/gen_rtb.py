@@ -15,6 +15,7 @@ Writes, next to this script:
     puma560_rtb_gravload.csv  gravload
     puma560_rtb_fkine.csv     fkine (position, rotation matrix, quaternion)
     puma560_rtb_ikine_a.csv   ikine_a for 8 configurations
+    puma560_rtb_ikine_a_named.csv   ikine_a at the named poses qz, qn, qr, qs
 and, in ../../benches/:
     puma560.urdf              URDF twin of the rigid-body model (no motor, no friction)
 
@@ -204,6 +205,20 @@ def main():
         rows,
     )
     print(f"ikine_a: {nfail} of {len(rows)} solutions unsuccessful")
+
+    # ikine_a at the named poses (rows 0..3 of the fkine file: qz, qn, qr, qs); all but qn
+    # are wrist-singular (q5 = 0), where only q4 + q6 is determined
+    rows = []
+    for idx in range(len(named)):
+        T = poses[idx]
+        for cfg in CONFIGS:
+            sol = puma.ikine_a(T, cfg)
+            rows.append([str(idx), cfg] + list(sol.q) + ["1" if sol.success else "0", sol.residual])
+    write_csv(
+        os.path.join(HERE, "puma560_rtb_ikine_a_named.csv"),
+        ["pose", "config"] + [f"q{i}" for i in range(1, 7)] + ["success", "residual"],
+        rows,
+    )
 
     # ---------------------------------------------- checks against RTB tests
     np.set_printoptions(precision=6, suppress=True)
