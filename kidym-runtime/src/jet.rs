@@ -382,4 +382,9 @@ impl Scalar for Jet {
             }
         })
     }
+    #[inline]
+    fn compose(x: Jet, t: Self) -> Self {
+        // x(t(τ)): x' = x_t t', x'' = x_tt t'² + x_t t''
+        Jet::new(x.v, x.d1 * t.d1, x.d2 * t.d1 * t.d1 + x.d1 * t.d2)
+    }
 }

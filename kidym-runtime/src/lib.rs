@@ -19,10 +19,11 @@ extern crate std;
 pub mod ik;
 mod jet;
 mod model;
+pub mod motion;
 mod pose;
 mod scalar;
 
 pub use jet::Jet;
-pub use model::Model;
+pub use model::{ArmModel, Model, Motor};
 pub use pose::{Pose, Twist};
 pub use scalar::Scalar;

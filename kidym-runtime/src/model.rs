@@ -29,3 +29,41 @@ pub trait Model {
     /// Power of the given forces and moments (`force` elements) on the bodies, W.
     fn external_power(&self, t: f64, q: &[f64], qd: &[f64]) -> f64;
 }
+
+/// A drive's motor, for the electrical energy: torque constant and winding resistance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motor {
+    /// Gear ratio G (motor angle per joint angle).
+    pub ratio: f64,
+    /// Torque constant, N·m/A (motor side).
+    pub torque_constant: f64,
+    /// Winding resistance, Ω.
+    pub resistance: f64,
+}
+
+/// A six-joint arm with closed-form inverse kinematics: what the runtime needs to carry a
+/// tool motion out in every configuration side by side.
+///
+/// Generated modules of models with `[ik]` implement it on their `Model` struct, and so does
+/// the interpreter ([`Model`] gives the dynamics and energies).
+pub trait ArmModel: Model {
+    /// How many configurations the IK has.
+    fn configuration_count(&self) -> usize;
+    /// The name of configuration `i`.
+    fn configuration_name(&self, i: usize) -> &str;
+    /// The configuration with the same shoulder and elbow as `i` and the other wrist branch
+    /// (a motion through the wrist singularity continues in it), if the model has it.
+    fn wrist_twin(&self, i: usize) -> Option<usize>;
+    /// Every configuration's joint values for a tool pose given on jets (so the results
+    /// carry exact rates and accelerations); `hints[i]` is configuration i's previous joint
+    /// vector. `out` has [`ArmModel::configuration_count`] entries.
+    fn ik_all(&self, pose: &crate::Pose<crate::Jet>, hints: &[[f64; 6]], out: &mut [Result<[crate::Jet; 6], crate::ik::IkError>]);
+    /// The range of coordinate `i`, if limited.
+    fn range(&self, i: usize) -> Option<(f64, f64)>;
+    /// The largest |rate| of coordinate `i`, if limited.
+    fn max_rate(&self, i: usize) -> Option<f64>;
+    /// The largest |value| of drive `i`, if limited.
+    fn drive_bound(&self, i: usize) -> Option<f64>;
+    /// Drive `i`'s motor constants, if the model gives them.
+    fn motor(&self, i: usize) -> Option<Motor>;
+}

@@ -74,6 +74,9 @@ pub trait Scalar:
     fn shifted(self, c: f64) -> Self {
         self + c
     }
+    /// `x(t)` for a function `x` known as a jet in `t` at `t.value()`: for `f64` its value,
+    /// for jets the chain rule through `t`'s own derivatives.
+    fn compose(x: crate::Jet, t: Self) -> Self;
 }
 
 /// The math functions of `f64`: the `libm` crate's, with and without `std`, so that a
@@ -157,6 +160,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn powf(self, e: Self) -> Self {
         f64_math::powf(self, e)
+    }
+    #[inline(always)]
+    fn compose(x: crate::Jet, _t: Self) -> Self {
+        x.v
     }
 }
 
