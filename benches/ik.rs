@@ -103,6 +103,7 @@ fn ik_all_8(c: &mut Criterion) {
         .collect();
     let poses: Vec<Pose<f64>> = jet_poses.iter().map(value).collect();
     let hint = [0.0; 6];
+    let hints = [hint; 8];
     let interp = Interpreted::new(
         kidym::compiler::compile_file(
             &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
@@ -114,10 +115,10 @@ fn ik_all_8(c: &mut Criterion) {
 
     // Outside the timing: every contender solves every pose, and they agree.
     for (p, pj) in poses.iter().zip(&jet_poses) {
-        let ours = puma560::ik_all(p, &hint);
+        let ours = puma560::ik_all(p, &hints);
         assert!(ours.iter().all(Result::is_ok), "{p:?}: {ours:?}");
-        assert_eq!(interp.ik_all(p, &hint).unwrap(), ours);
-        let jets = puma560::ik_all(pj, &hint);
+        assert_eq!(interp.ik_all(p, &hints).unwrap(), ours);
+        let jets = puma560::ik_all(pj, &hints);
         for (j, o) in jets.iter().zip(&ours) {
             assert_eq!(j.as_ref().unwrap().map(|x| x.v), *o.as_ref().unwrap());
         }
@@ -131,7 +132,7 @@ fn ik_all_8(c: &mut Criterion) {
         b.iter(|| {
             let p = &poses[i % N];
             i += 1;
-            puma560::ik_all(black_box(p), black_box(&hint))
+            puma560::ik_all(black_box(p), black_box(&hints))
         })
     });
 
@@ -140,7 +141,7 @@ fn ik_all_8(c: &mut Criterion) {
         b.iter(|| {
             let p = &poses[i % N];
             i += 1;
-            interp.ik_all(black_box(p), black_box(&hint))
+            interp.ik_all(black_box(p), black_box(&hints))
         })
     });
 
@@ -167,7 +168,7 @@ fn ik_all_8(c: &mut Criterion) {
         b.iter(|| {
             let p = &jet_poses[i % N];
             i += 1;
-            puma560::ik_all(black_box(p), black_box(&hint))
+            puma560::ik_all(black_box(p), black_box(&hints))
         })
     });
     group.finish();
@@ -190,6 +191,7 @@ fn parts(c: &mut Criterion) {
         .map(|q| puma560::forward_kinematics(&q.map(|x| x.v)))
         .collect();
     let hint = [0.0; 6];
+    let hints = [hint; 8];
     let interp = Interpreted::new(
         kidym::compiler::compile_file(
             &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
@@ -199,7 +201,9 @@ fn parts(c: &mut Criterion) {
     let raws: Vec<[[f64; RAW]; 8]> = poses
         .iter()
         .map(|p| {
-            let raw = interp.call("ik_all", &[&p.to_array(), &hint]).unwrap();
+            let raw = interp
+                .call("ik_all", &[&p.to_array(), &hints.concat()])
+                .unwrap();
             std::array::from_fn(|k| std::array::from_fn(|j| raw[RAW * k + j]))
         })
         .collect();
@@ -207,7 +211,7 @@ fn parts(c: &mut Criterion) {
     let pairs: Vec<[(f64, f64); 34]> = poses
         .iter()
         .map(|p| {
-            let sols = puma560::ik_all(p, &hint).map(|s| s.unwrap());
+            let sols = puma560::ik_all(p, &hints).map(|s| s.unwrap());
             std::array::from_fn(|k| {
                 let (t, r) = (sols[k / 6][k % 6], rng.range(0.1, 2.0));
                 (r * t.sin(), r * t.cos())

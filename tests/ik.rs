@@ -50,7 +50,7 @@ macro_rules! fk_ik_identity {
         for _ in 0..10_000 {
             let q = random_q(&mut rng, &$m::RANGES);
             let pose = $m::forward_kinematics(&q);
-            let sols = $m::ik_all(&pose, &[0.0; 6]);
+            let sols = $m::ik_all(&pose, &[[0.0; 6]; 8]);
             let mut found = false;
             for (k, s) in sols.iter().enumerate() {
                 let name = $m::CONFIGURATIONS[k];
@@ -87,7 +87,7 @@ fn one_configuration_function_equals_its_share_of_ik_all() {
     for _ in 0..200 {
         let q = random_q(&mut rng, &puma560::RANGES);
         let pose = puma560::forward_kinematics(&q);
-        let all = puma560::ik_all(&pose, &q);
+        let all = puma560::ik_all(&pose, &[q; 8]);
         let singles = [
             puma560::ik_lun(&pose, &q),
             puma560::ik_luf(&pose, &q),
@@ -121,9 +121,9 @@ fn poses_out_of_reach_are_reported_for_every_configuration() {
             position: dir.map(|d| d / n * r),
             orientation: [0.5, 0.5, 0.5, 0.5],
         };
-        for s in puma560::ik_all(&pose, &[0.0; 6])
+        for s in puma560::ik_all(&pose, &[[0.0; 6]; 8])
             .iter()
-            .chain(welder::ik_all(&pose, &[0.0; 6]).iter())
+            .chain(welder::ik_all(&pose, &[[0.0; 6]; 8]).iter())
         {
             match s {
                 Err(IkError::OutOfReach { by, .. }) => assert!(*by > 0.0),
@@ -136,7 +136,7 @@ fn poses_out_of_reach_are_reported_for_every_configuration() {
         position: [0.0, 0.0, 1.0],
         orientation: [1.0, 0.0, 0.0, 0.0],
     };
-    for s in puma560::ik_all(&pose, &[0.0; 6]) {
+    for s in puma560::ik_all(&pose, &[[0.0; 6]; 8]) {
         match s {
             Err(IkError::OutOfReach {
                 boundary: Boundary::Shoulder,
@@ -173,7 +173,7 @@ fn puma560_equals_robotics_toolbox_ikine_a_for_every_configuration() {
             .iter()
             .position(|c| *c == &r[1])
             .unwrap();
-        let got = puma560::ik_all(&pose, &[0.0; 6])[k].unwrap();
+        let got = puma560::ik_all(&pose, &[[0.0; 6]; 8])[k].unwrap();
         let d = angle_distance(&got, &want);
         assert!(
             d < 1e-9,
@@ -198,8 +198,8 @@ fn three_points_give_the_same_joints_as_the_pose() {
         let from_points = welder::tool_pose_from_points(&points).unwrap();
         let (dp, dr) = pose_error(&from_points, &pose);
         assert!(dp < 1e-12 && dr < 1e-12, "{dp:e} {dr:e}");
-        let a = welder::ik_all(&pose, &[0.0; 6]);
-        let b = welder::ik_all(&from_points, &[0.0; 6]);
+        let a = welder::ik_all(&pose, &[[0.0; 6]; 8]);
+        let b = welder::ik_all(&from_points, &[[0.0; 6]; 8]);
         for (a, b) in a.iter().zip(&b) {
             assert!(angle_distance(&a.unwrap(), &b.unwrap()) < 1e-10);
         }
@@ -245,14 +245,14 @@ fn jets_give_exact_joint_rates_and_accelerations() {
         let q0 = qj.map(|j| j.v);
         // which configuration the motion is in
         let fpose = puma560::forward_kinematics(&q0);
-        let sols = puma560::ik_all(&fpose, &q0);
+        let sols = puma560::ik_all(&fpose, &[q0; 8]);
         let Some(c) = sols
             .iter()
             .position(|s| s.is_ok_and(|s| angle_distance(&s, &q0) < 1e-8))
         else {
             continue;
         };
-        let sol = match puma560::ik_all(&pose, &q0)[c] {
+        let sol = match puma560::ik_all(&pose, &[q0; 8])[c] {
             Ok(s) => s,
             Err(e) => panic!("t = {t}: {e}"),
         };
@@ -365,7 +365,7 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
     let steps = 400;
     let mut prev = law(-0.2);
     // the configuration the law starts in, and its wrist-flipped twin
-    let start = puma560::ik_all(&puma560::forward_kinematics(&prev), &prev);
+    let start = puma560::ik_all(&puma560::forward_kinematics(&prev), &[prev; 8]);
     let c = start
         .iter()
         .position(|s| s.is_ok_and(|s| angle_distance(&s, &prev) < 1e-9))
@@ -389,7 +389,7 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
         let pose = puma560::forward_kinematics(&q);
         // the configuration and its wrist-flipped twin: the path continues in whichever
         // is nearest (it crosses from one to the other at the singularity)
-        let all = puma560::ik_all(&pose, &prev);
+        let all = puma560::ik_all(&pose, &[prev; 8]);
         let cands = [all[c], all[twin]];
         let next = nearest(&prev, cands.iter().filter_map(|c| c.ok())).expect("a solution");
         let (dp, dr) = pose_error(&puma560::forward_kinematics(&next), &pose);
@@ -405,7 +405,7 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
     assert!(max_step < 2e-3, "the joint path jumps by {max_step}");
     // at the singular pose itself, the free angle is the hint
     let q = law(0.0);
-    let s = puma560::ik_all(&puma560::forward_kinematics(&q), &q)[c].unwrap();
+    let s = puma560::ik_all(&puma560::forward_kinematics(&q), &[q; 8])[c].unwrap();
     assert!(
         (s[3] - q[3]).abs() < 1e-12,
         "q4 = {} vs hint {}",
@@ -434,7 +434,7 @@ fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
         let p = m.call("forward_kinematics", &[&qs]).unwrap();
         // generic poses: every idealised solution lies well inside its reach (next to a
         // boundary where two branches merge, the 3 mm offset can remove a branch)
-        let raw = m.call("ik_all", &[&p, &[0.0; 6]]).unwrap();
+        let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
         if !raw
             .chunks(12)
             .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
@@ -484,15 +484,15 @@ fn interpreter_ik_equals_generated_bit_for_bit() {
     for _ in 0..2000 {
         let q = random_q(&mut rng, &puma560::RANGES);
         let pose = puma560::forward_kinematics(&q);
-        let a = puma560::ik_all(&pose, &q);
-        let b = m.ik_all(&pose, &q).unwrap();
+        let a = puma560::ik_all(&pose, &[q; 8]);
+        let b = m.ik_all(&pose, &[q; 8]).unwrap();
         for (a, b) in a.iter().zip(&b) {
             let (a, b) = (a.unwrap(), b.unwrap());
             assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
         }
         let pj = puma560::forward_kinematics(&motion(rng.range(0.0, 3.0)));
-        let a = puma560::ik_all(&pj, &q);
-        let b = m.ik_all(&pj, &q).unwrap();
+        let a = puma560::ik_all(&pj, &[q; 8]);
+        let b = m.ik_all(&pj, &[q; 8]).unwrap();
         for (a, b) in a.iter().zip(&b) {
             if let (Ok(a), Ok(b)) = (a, b) {
                 for i in 0..6 {
@@ -515,7 +515,7 @@ fn accurate_next_to_the_wrist_singularity() {
             let mut q = random_q(&mut rng, &puma560::RANGES);
             q[4] = if rng.chance(0.5) { 1.0 } else { -1.0 } * 10f64.powi(-k);
             let pose = puma560::forward_kinematics(&q);
-            for (c, s) in puma560::ik_all(&pose, &q).iter().enumerate() {
+            for (c, s) in puma560::ik_all(&pose, &[q; 8]).iter().enumerate() {
                 let s = s.unwrap_or_else(|e| panic!("q5 = 1e-{k}: {e}"));
                 let (dp, dr) = pose_error(&puma560::forward_kinematics(&s), &pose);
                 assert!(
@@ -544,7 +544,7 @@ fn an_arm_without_shoulder_offset_is_solved_in_every_configuration() {
             position: [p[0], p[1], p[2]],
             orientation: [p[3], p[4], p[5], p[6]],
         };
-        let sols = m.ik_all(&pose, &[0.0; 6]).unwrap();
+        let sols = m.ik_all(&pose, &[[0.0; 6]; 8]).unwrap();
         let mut found = false;
         for s in &sols {
             let s = s.unwrap();
@@ -573,17 +573,27 @@ fn puma560_equals_robotics_toolbox_ikine_a_at_the_named_poses() {
         .map(|r| r.unwrap().iter().map(|c| c.parse().unwrap()).collect())
         .collect();
     let (mut compared, mut rtb_wrong) = (0, 0);
-    for r in csv::Reader::from_path("tests/data/puma560_rtb_ikine_a_named.csv").unwrap().records() {
+    for r in csv::Reader::from_path("tests/data/puma560_rtb_ikine_a_named.csv")
+        .unwrap()
+        .records()
+    {
         let r = r.unwrap();
         let row = &fk[r[0].parse::<usize>().unwrap()];
-        let pose = Pose { position: [row[6], row[7], row[8]], orientation: [row[18], row[19], row[20], row[21]] };
+        let pose = Pose {
+            position: [row[6], row[7], row[8]],
+            orientation: [row[18], row[19], row[20], row[21]],
+        };
         let want: Vec<f64> = (2..8).map(|i| r[i].parse().unwrap()).collect();
         if r[9].parse::<f64>().unwrap() > 1e-20 {
             rtb_wrong += 1;
             continue;
         }
-        let k = puma560::CONFIGURATIONS.iter().position(|c| *c == &r[1]).unwrap();
-        let got = puma560::ik_all(&pose, &[0.0; 6])[k].unwrap_or_else(|e| panic!("{} {}: {e}", &r[0], &r[1]));
+        let k = puma560::CONFIGURATIONS
+            .iter()
+            .position(|c| *c == &r[1])
+            .unwrap();
+        let got = puma560::ik_all(&pose, &[[0.0; 6]; 8])[k]
+            .unwrap_or_else(|e| panic!("{} {}: {e}", &r[0], &r[1]));
         let (dp, dr) = pose_error(&puma560::forward_kinematics(&got), &pose);
         assert!(dp < 1e-10 && dr < 1e-10);
         let wrap = |d: f64| {
@@ -591,18 +601,38 @@ fn puma560_equals_robotics_toolbox_ikine_a_at_the_named_poses() {
             d.min(2.0 * PI - d)
         };
         for i in [0, 1, 2, 4] {
-            assert!(wrap(got[i] - want[i]) < 1e-9, "pose {} {}: q{} {} vs RTB {}", &r[0], &r[1], i + 1, got[i], want[i]);
+            assert!(
+                wrap(got[i] - want[i]) < 1e-9,
+                "pose {} {}: q{} {} vs RTB {}",
+                &r[0],
+                &r[1],
+                i + 1,
+                got[i],
+                want[i]
+            );
         }
         if want[4].sin().abs() < 1e-9 {
             // q4 and q6 turn about one line: only their sum (or difference) is fixed
             let s = if want[4].cos() > 0.0 { 1.0 } else { -1.0 };
-            assert!(wrap((got[3] + s * got[5]) - (want[3] + s * want[5])) < 1e-9, "pose {} {}", &r[0], &r[1]);
+            assert!(
+                wrap((got[3] + s * got[5]) - (want[3] + s * want[5])) < 1e-9,
+                "pose {} {}",
+                &r[0],
+                &r[1]
+            );
         } else {
-            assert!(wrap(got[3] - want[3]) < 1e-9 && wrap(got[5] - want[5]) < 1e-9, "pose {} {}: {got:?} vs {want:?}", &r[0], &r[1]);
+            assert!(
+                wrap(got[3] - want[3]) < 1e-9 && wrap(got[5] - want[5]) < 1e-9,
+                "pose {} {}: {got:?} vs {want:?}",
+                &r[0],
+                &r[1]
+            );
         }
         compared += 1;
     }
-    eprintln!("named poses: {compared} solutions compared, {rtb_wrong} RTB answers skipped (their residual shows they miss the pose)");
+    eprintln!(
+        "named poses: {compared} solutions compared, {rtb_wrong} RTB answers skipped (their residual shows they miss the pose)"
+    );
     assert!(compared >= 24, "{compared}");
 }
 
@@ -612,15 +642,26 @@ fn no_nan_for_any_pose() {
     for _ in 0..20_000 {
         let scale = [0.0, 1e-9, 1.0, 1e3][rng.below(4)];
         let pose = Pose {
-            position: [rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-1.0, 2.0)],
+            position: [
+                rng.range(-2.0, 2.0),
+                rng.range(-2.0, 2.0),
+                rng.range(-1.0, 2.0),
+            ],
             orientation: [0; 4].map(|_| rng.range(-1.0, 1.0) * scale),
         };
-        for s in puma560::ik_all(&pose, &[0.0; 6]).iter().chain(welder::ik_all(&pose, &[0.0; 6]).iter()) {
+        for s in puma560::ik_all(&pose, &[[0.0; 6]; 8])
+            .iter()
+            .chain(welder::ik_all(&pose, &[[0.0; 6]; 8]).iter())
+        {
             if let Ok(q) = s {
                 assert!(q.iter().all(|x| x.is_finite()), "{pose:?}: {q:?}");
             }
         }
-        let pts = [[0; 3].map(|_| rng.range(-1.0, 1.0)), [0; 3].map(|_| rng.range(-1.0, 1.0)), [0; 3].map(|_| rng.range(-1.0, 1.0))];
+        let pts = [
+            [0; 3].map(|_| rng.range(-1.0, 1.0)),
+            [0; 3].map(|_| rng.range(-1.0, 1.0)),
+            [0; 3].map(|_| rng.range(-1.0, 1.0)),
+        ];
         if let Ok(p) = welder::tool_pose_from_points(&pts) {
             assert!(p.to_array().iter().all(|x| x.is_finite()));
         }
@@ -631,15 +672,31 @@ fn no_nan_for_any_pose() {
 fn rates_at_the_stretched_elbow_are_reported_singular() {
     // q3 where the PUMA's arm is straight (elbow spread 0), moving: the rates needed are
     // unbounded there
-    let mut q = [0.4, 0.3, (0.0203_f64).atan2(0.4318) - PI / 2.0, 0.2, 0.6, 0.1];
+    let mut q = [
+        0.4,
+        0.3,
+        (0.0203_f64).atan2(0.4318) - PI / 2.0,
+        0.2,
+        0.6,
+        0.1,
+    ];
     let pose = puma560::forward_kinematics(&q.map(|x| Jet::new(x, 0.5, 0.0)));
-    let results = puma560::ik_all(&pose, &q);
+    let results = puma560::ik_all(&pose, &[q; 8]);
     assert!(
-        results.iter().any(|r| matches!(r, Err(IkError::Singular { boundary: Boundary::Elbow, .. }) | Err(IkError::OutOfReach { boundary: Boundary::Elbow, .. }))),
+        results.iter().any(|r| matches!(
+            r,
+            Err(IkError::Singular {
+                boundary: Boundary::Elbow,
+                ..
+            }) | Err(IkError::OutOfReach {
+                boundary: Boundary::Elbow,
+                ..
+            })
+        )),
         "{results:?}"
     );
     // away from it, the same motion has finite rates
     q[2] -= 0.3;
     let pose = puma560::forward_kinematics(&q.map(|x| Jet::new(x, 0.5, 0.0)));
-    assert!(puma560::ik_all(&pose, &q).iter().all(|r| r.is_ok()));
+    assert!(puma560::ik_all(&pose, &[q; 8]).iter().all(|r| r.is_ok()));
 }

@@ -78,7 +78,7 @@ fn rs_opw_kinematics_finds_the_same_solutions() {
             rng.range(lo, hi)
         });
         let pose = puma560::forward_kinematics(&q);
-        let ours: Vec<[f64; 6]> = puma560::ik_all(&pose, &[0.0; 6])
+        let ours: Vec<[f64; 6]> = puma560::ik_all(&pose, &[[0.0; 6]; 8])
             .iter()
             .enumerate()
             .map(|(k, s)| {

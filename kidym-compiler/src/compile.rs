@@ -19,6 +19,8 @@ pub enum ArgGroup {
     Pose,
     /// A previous joint vector (IK: the free wrist angle at the singularity, the turn).
     Hint,
+    /// One previous joint vector per configuration.
+    Hints(usize),
     /// Three points of the tool, absolute frame.
     Points,
 }
@@ -33,6 +35,7 @@ impl ArgGroup {
             ArgGroup::Accelerations => "qdd",
             ArgGroup::Pose => "pose",
             ArgGroup::Hint => "hint",
+            ArgGroup::Hints(_) => "hints",
             ArgGroup::Points => "points",
         }
     }
@@ -258,7 +261,7 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
                 Coordinates => m.q_vars(),
                 Rates => m.qd_vars(),
                 Accelerations => m.qdd_vars(),
-                Pose | Hint | Points => unreachable!("mechanics functions take states"),
+                Pose | Hint | Hints(_) | Points => unreachable!("mechanics functions take states"),
             })
             .collect();
         let program = m.g.lower(name, &inputs, &outputs).map_err(|e| {

@@ -57,7 +57,12 @@ pub trait ArmModel: Model {
     /// Every configuration's joint values for a tool pose given on jets (so the results
     /// carry exact rates and accelerations); `hints[i]` is configuration i's previous joint
     /// vector. `out` has [`ArmModel::configuration_count`] entries.
-    fn ik_all(&self, pose: &crate::Pose<crate::Jet>, hints: &[[f64; 6]], out: &mut [Result<[crate::Jet; 6], crate::ik::IkError>]);
+    fn ik_all(
+        &self,
+        pose: &crate::Pose<crate::Jet>,
+        hints: &[[f64; 6]],
+        out: &mut [Result<[crate::Jet; 6], crate::ik::IkError>],
+    );
     /// The range of coordinate `i`, if limited.
     fn range(&self, i: usize) -> Option<(f64, f64)>;
     /// The largest |rate| of coordinate `i`, if limited.

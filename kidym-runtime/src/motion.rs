@@ -66,6 +66,9 @@ impl<F: Fn(Jet) -> Pose<Jet>> ToolMotion for FnMotion<F> {
         // jets, value and derivatives through the chain rule on t's own derivatives.
         let j = (self.law)(Jet::variable(t.value()));
         let conv = |x: Jet| S::compose(x, t);
-        Ok(Pose { position: j.position.map(conv), orientation: j.orientation.map(conv) })
+        Ok(Pose {
+            position: j.position.map(conv),
+            orientation: j.orientation.map(conv),
+        })
     }
 }

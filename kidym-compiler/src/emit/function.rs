@@ -58,6 +58,15 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
                 patterns.push(quote!(#(#h)*));
                 arrays.push(quote!(S::cst(#arg[#i])));
             }
+            ArgGroup::Hints(n) => {
+                let h = take(*n);
+                let i = Literal::usize_unsuffixed(cx.hint_index);
+                let nl = Literal::usize_unsuffixed(*n);
+                let ks = (0..*n).map(Literal::usize_unsuffixed);
+                params.push(quote!(#arg: &[[f64; #dof]; #nl]));
+                patterns.push(quote!([#(#h),*]));
+                arrays.push(quote!([#(S::cst(#arg[#ks][#i])),*]));
+            }
             ArgGroup::Points => {
                 let (a, b, c) = (take(3), take(3), take(3));
                 params.push(quote!(#arg: &[[S; 3]; 3]));
@@ -120,7 +129,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             (quote!([[S; #n]; 6]), quote!([#(#rows),*]))
         }
         Shape::Ik { refine: false } => {
-            let finish = ik_finish(runtime, &outs, false);
+            let finish = ik_finish(runtime, &outs, false, &quote!(hint));
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
         }
         // Refined: the straight-line code reports what Newton did; a wrapper drops it.
@@ -133,9 +142,10 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             )
         }
         Shape::IkAll { n, refine } => {
-            let items = outs
-                .chunks(runtime_ik_raw())
-                .map(|c| ik_finish(runtime, c, refine));
+            let items = outs.chunks(runtime_ik_raw()).enumerate().map(|(k, c)| {
+                let k = Literal::usize_unsuffixed(k);
+                ik_finish(runtime, c, refine, &quote!(&hints[#k]))
+            });
             let n = Literal::usize_unsuffixed(n);
             (
                 quote!([Result<[S; 6], #runtime::ik::IkError>; #n]),
@@ -185,8 +195,13 @@ fn runtime_ik_raw() -> usize {
 }
 
 /// `finish` (and Newton refinement) of one configuration's raw outputs.
-fn ik_finish(runtime: &TokenStream, raw: &[TokenStream], refine: bool) -> TokenStream {
-    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, hint, IK_REACH_TOLERANCE));
+fn ik_finish(
+    runtime: &TokenStream,
+    raw: &[TokenStream],
+    refine: bool,
+    hint: &TokenStream,
+) -> TokenStream {
+    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, #hint, IK_REACH_TOLERANCE));
     if refine {
         quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS).map(|(q, _)| q)))
     } else {

@@ -59,6 +59,20 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
         let tol = float(spec.map_or(1e-6, |s| s.point_tolerance));
         let iters = Literal::usize_unsuffixed(spec.map_or(30, |s| s.max_iterations));
         let reach = float(ik.reach_tolerance());
+        let twins = ik.wrist_twins().into_iter().map(|t| match t {
+            Some(i) => {
+                let i = Literal::usize_unsuffixed(i);
+                quote!(Some(#i))
+            }
+            None => quote!(None),
+        });
+        let motors = (0..m.dof()).map(|c| match m.rotors.iter().find(|r| r.coordinate == c).and_then(|r| r.electric.map(|e| (r.ratio, e))) {
+            Some((g, (k, r))) => {
+                let (g, k, r) = (float(g), float(k), float(r));
+                quote!(Some(#runtime::Motor { ratio: #g, torque_constant: #k, resistance: #r }))
+            }
+            None => quote!(None),
+        });
         quote! {
             /// The configurations of the inverse kinematics, in order.
             pub const CONFIGURATIONS: [&str; #n] = [#(#names),*];
@@ -68,6 +82,38 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             pub const MAX_ITERATIONS: usize = #iters;
             /// Reach margin of the closed-form solution (m); above it a pose is out of reach.
             pub const IK_REACH_TOLERANCE: f64 = #reach;
+            /// For each configuration, the one with the other wrist branch.
+            pub const WRIST_TWINS: [Option<usize>; #n] = [#(#twins),*];
+            /// Each drive's motor constants, where the model gives them.
+            pub const MOTORS: [Option<#runtime::Motor>; #dof] = [#(#motors),*];
+
+            impl #runtime::ArmModel for Model {
+                fn configuration_count(&self) -> usize {
+                    CONFIGURATIONS.len()
+                }
+                fn configuration_name(&self, i: usize) -> &str {
+                    CONFIGURATIONS[i]
+                }
+                fn wrist_twin(&self, i: usize) -> Option<usize> {
+                    WRIST_TWINS[i]
+                }
+                fn ik_all(&self, pose: &#runtime::Pose<#runtime::Jet>, hints: &[[f64; 6]], out: &mut [Result<[#runtime::Jet; 6], #runtime::ik::IkError>]) {
+                    let h: [[f64; 6]; #n] = core::array::from_fn(|i| hints[i]);
+                    out[..#n].copy_from_slice(&ik_all(pose, &h));
+                }
+                fn range(&self, i: usize) -> Option<(f64, f64)> {
+                    RANGES[i]
+                }
+                fn max_rate(&self, i: usize) -> Option<f64> {
+                    MAX_RATES[i]
+                }
+                fn drive_bound(&self, i: usize) -> Option<f64> {
+                    DRIVE_BOUNDS[i]
+                }
+                fn motor(&self, i: usize) -> Option<#runtime::Motor> {
+                    MOTORS[i]
+                }
+            }
         }
     });
     let doc = format!(

@@ -71,6 +71,14 @@ impl Interpreted {
                         .as_ref()
                         .map_or(0, |ik| ik.arm.coordinates[3])],
                 ),
+                ArgGroup::Hints(n) => {
+                    let idx = self
+                        .compiled
+                        .ik
+                        .as_ref()
+                        .map_or(0, |ik| ik.arm.coordinates[3]);
+                    inputs.extend((0..*n).map(|c| a[6 * c + idx]));
+                }
                 ArgGroup::Points => inputs.extend_from_slice(&a[..9]),
             }
         }
@@ -122,13 +130,17 @@ impl Interpreted {
     pub fn ik_all<S: Scalar>(
         &self,
         pose: &Pose<S>,
-        hint: &[f64; 6],
+        hints: &[[f64; 6]],
     ) -> Option<Vec<Result<[S; 6], IkError>>> {
-        let hint_s = hint.map(S::cst);
-        let raw = self.run_generic("ik_all", &[&pose.to_array(), &hint_s])?;
+        let flat: Vec<S> = hints.iter().flatten().map(|&h| S::cst(h)).collect();
+        if hints.len() != self.configurations().len() {
+            return None;
+        }
+        let raw = self.run_generic("ik_all", &[&pose.to_array(), &flat])?;
         Some(
             raw.chunks(ik::RAW)
-                .map(|c| self.finish(c, pose, hint))
+                .zip(hints)
+                .map(|(c, h)| self.finish(c, pose, h))
                 .collect(),
         )
     }
@@ -243,5 +255,55 @@ impl kidym_runtime::Model for Interpreted {
     }
     fn external_power(&self, t: f64, q: &[f64], qd: &[f64]) -> f64 {
         self.scalar("external_power", &[&[t], q, qd])
+    }
+}
+
+impl kidym_runtime::ArmModel for Interpreted {
+    fn configuration_count(&self) -> usize {
+        self.configurations().len()
+    }
+    fn configuration_name(&self, i: usize) -> &str {
+        &self.configurations()[i]
+    }
+    fn wrist_twin(&self, i: usize) -> Option<usize> {
+        self.compiled.ik.as_ref().and_then(|ik| ik.wrist_twins()[i])
+    }
+    fn ik_all(
+        &self,
+        pose: &Pose<kidym_runtime::Jet>,
+        hints: &[[f64; 6]],
+        out: &mut [Result<[kidym_runtime::Jet; 6], IkError>],
+    ) {
+        let n = self.configurations().len();
+        match Interpreted::ik_all(self, pose, &hints[..n]) {
+            Some(all) => out[..n].copy_from_slice(&all),
+            None => out[..n].fill(Err(IkError::NoConvergence {
+                iterations: 0,
+                residual: f64::INFINITY,
+            })),
+        }
+    }
+    fn range(&self, i: usize) -> Option<(f64, f64)> {
+        self.compiled.model.coordinates[i].range
+    }
+    fn max_rate(&self, i: usize) -> Option<f64> {
+        self.compiled.model.coordinates[i].max_rate
+    }
+    fn drive_bound(&self, i: usize) -> Option<f64> {
+        self.compiled.model.drives[i].bound
+    }
+    fn motor(&self, i: usize) -> Option<kidym_runtime::Motor> {
+        let r = self
+            .compiled
+            .model
+            .rotors
+            .iter()
+            .find(|r| r.coordinate == i)?;
+        let (k, res) = r.electric?;
+        Some(kidym_runtime::Motor {
+            ratio: r.ratio,
+            torque_constant: k,
+            resistance: res,
+        })
     }
 }

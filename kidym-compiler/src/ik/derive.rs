@@ -42,6 +42,8 @@ pub struct Solution {
     pub regular: ExprId,
     /// θ4 as the regular formula gives it (before the hint is taken at the singularity).
     pub theta4_regular: ExprId,
+    /// θ6 for that θ4.
+    pub theta6_regular: ExprId,
     /// Shoulder excess (m), elbow excess (m), wrist excess (cosine), shoulder spread,
     /// elbow spread, wrist spread (sin of the angle between axes 4 and 6).
     pub status: [ExprId; 6],
@@ -81,7 +83,7 @@ pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Sig
         let t4 = g.select(base.regular, t4, hint);
         let phi = g.cst(2.0 * phi5);
         let t5 = g.sub(phi, base.theta[4]);
-        let t6 = g.add(base.theta[5], pi);
+        let t6 = g.add(base.theta6_regular, pi);
         let t6 = g.select(base.regular, t6, base.theta[5]);
         let mut theta = base.theta;
         theta[3] = t4;
@@ -180,11 +182,13 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
     let turn4 = circle_point(g, u4, y4, x4);
     let eps = g.cst(-WRIST_SINGULAR);
     let regular = g.add(turn4.across, eps);
-    let (hs, hc) = (g.sin(hint), g.cos(hint));
+    // At the singularity any θ4 serves: take 0 to build the rotations (exactly), then move
+    // the free angle to the hint below.
+    let (zero, one) = (g.zero(), g.one());
     let t4 = Angle {
-        theta: g.select(regular, turn4.angle.theta, hint),
-        cos: g.select(regular, turn4.angle.cos, hc),
-        sin: g.select(regular, turn4.angle.sin, hs),
+        theta: g.select(regular, turn4.angle.theta, zero),
+        cos: g.select(regular, turn4.angle.cos, one),
+        sin: g.select(regular, turn4.angle.sin, zero),
     };
     // 7. joint 6 from the whole orientation: Rot(u6, θ6) v = (C4 Rot4 C5 Rot5 C6)ᵀ M v
     let v6 = perpendicular(u6);
@@ -196,7 +200,23 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
     let s4 = spatial::mtv(g, &rot5, s3);
     let nv = spatial::cmv(g, &transpose(&c6.r), s4);
     let v6e = spatial::vconst(g, v6);
-    let t6 = circle_point(g, u6, v6e, nv).angle;
+    let t6_regular = circle_point(g, u6, v6e, nv).angle.theta;
+    // At the singularity axes 4 and 6 lie on one line (same direction where d5 = +1,
+    // opposite where −1): only θ4 + sign(d5) θ6 is fixed, so θ4 = hint moves θ6 by
+    // sign(d5) (θ4 − hint). No trigonometry of the hint is needed.
+    let side = g.call(Func::Sign, d5);
+    let moved = g.sub(t4.theta, hint);
+    let shift = g.mul(side, moved);
+    let t6_singular = g.add(t6_regular, shift);
+    let t6 = Angle {
+        theta: g.select(regular, t6_regular, t6_singular),
+        cos: zero,
+        sin: zero,
+    };
+    let t4 = Angle {
+        theta: g.select(regular, t4.theta, hint),
+        ..t4
+    };
     let thetas = [t1.theta, t2.theta, t3.theta, t4.theta, t5.theta, t6.theta];
     let q = [0, 1, 2, 3, 4, 5].map(|i| g.scale(arm.scale[i], thetas[i]));
     let across = g.call(Func::Abs, turn4.across);
@@ -206,6 +226,7 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
         theta: thetas,
         regular,
         theta4_regular: turn4.angle.theta,
+        theta6_regular: t6_regular,
         status: [
             shoulder.excess,
             elbow_excess,

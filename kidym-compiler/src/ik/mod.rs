@@ -39,6 +39,19 @@ pub struct Ik {
 }
 
 impl Ik {
+    /// For each configuration, the one with the same shoulder and elbow and the other wrist
+    /// branch (where a motion through the wrist singularity continues).
+    pub fn wrist_twins(&self) -> Vec<Option<usize>> {
+        self.signs
+            .iter()
+            .map(|s| {
+                self.signs.iter().position(|t| {
+                    t.shoulder == s.shoulder && t.elbow == s.elbow && t.wrist == -s.wrist
+                })
+            })
+            .collect()
+    }
+
     /// The reach margin above which a pose is out of reach: rounding for an exact wrist;
     /// ten times the wrist's miss where Newton refinement corrects the idealised wrist.
     pub fn reach_tolerance(&self) -> f64 {
@@ -113,11 +126,9 @@ pub fn derive_functions(
         .chain([HINT].iter())
         .map(|n| g.var_id(n).expect("declared"))
         .collect();
-    let mut all = Vec::new();
     for (name, s) in names.iter().zip(&signs) {
         let sol = solve(&mut g, &arm, &rt, pt, hint, *s);
         let outputs = raw_outputs(&arm, &sol);
-        all.extend_from_slice(&outputs);
         let program = g
             .lower(&format!("ik_{name}"), &inputs, &outputs)
             .map_err(internal)?;
@@ -129,11 +140,26 @@ pub fn derive_functions(
             program,
         });
     }
-    let program = g.lower("ik_all", &inputs, &all).map_err(internal)?;
+    // Every configuration at once, each with its own hint (its previous sample).
+    let hint_names: Vec<String> = (0..names.len()).map(|c| format!("{HINT}_{c}")).collect();
+    let mut all = Vec::new();
+    for (c, s) in signs.iter().enumerate() {
+        let h = g.var(&hint_names[c]);
+        let h = g.scale(arm.scale[3], h);
+        let sol = solve(&mut g, &arm, &rt, pt, h, *s);
+        all.extend_from_slice(&raw_outputs(&arm, &sol));
+    }
+    let all_inputs: Vec<VarId> = POSE
+        .iter()
+        .map(|n| n.to_string())
+        .chain(hint_names.iter().cloned())
+        .map(|n| g.var_id(&n).expect("declared"))
+        .collect();
+    let program = g.lower("ik_all", &all_inputs, &all).map_err(internal)?;
     functions.push(Function {
         name: "ik_all".into(),
-        doc: "Inverse kinematics of every configuration at once, in the order of `CONFIGURATIONS` (shared subexpressions computed once).".into(),
-        args: vec![ArgGroup::Pose, ArgGroup::Hint],
+        doc: "Inverse kinematics of every configuration at once, in the order of `CONFIGURATIONS` (shared subexpressions computed once); `hints[c]` is configuration c's previous joint vector.".into(),
+        args: vec![ArgGroup::Pose, ArgGroup::Hints(names.len())],
         shape: Shape::IkAll { n: names.len(), refine },
         program,
     });

@@ -274,6 +274,8 @@ pub struct Rotor {
     pub coulomb_positive: f64,
     /// Motor-side Coulomb friction for negative joint rates (magnitude), N·m.
     pub coulomb_negative: f64,
+    /// Torque constant (N·m/A) and winding resistance (Ω), for the electrical energy.
+    pub electric: Option<(f64, f64)>,
 }
 
 /// Components of a given force in the absolute frame or in the body frame.

@@ -199,6 +199,10 @@ pub struct RawElement {
     pub viscous: Option<Num>,
     /// Motor-side Coulomb friction: one magnitude, or `[positive, negative]`.
     pub coulomb: Option<Spanned<RawCoulomb>>,
+    /// Motor torque constant, N·m/A (motor side).
+    pub torque_constant: Option<Num>,
+    /// Motor winding resistance, Ω.
+    pub resistance: Option<Num>,
     /// Point of application in the body frame, m.
     pub at: Option<NumList>,
     /// Force components (expressions of `t` and the coordinates), N.

@@ -19,7 +19,16 @@ const KINDS: &[(&str, &[&str])] = &[
     ),
     (
         "rotor",
-        &["name", "drive", "inertia", "ratio", "viscous", "coulomb"],
+        &[
+            "name",
+            "drive",
+            "inertia",
+            "ratio",
+            "viscous",
+            "coulomb",
+            "torque_constant",
+            "resistance",
+        ],
     ),
     ("force", &["name", "body", "at", "force", "moment", "frame"]),
 ];
@@ -58,6 +67,8 @@ fn present(e: &RawElement) -> Vec<(&'static str, std::ops::Range<usize>)> {
         ratio,
         viscous,
         coulomb,
+        torque_constant,
+        resistance,
         at,
         force,
         moment,
@@ -309,6 +320,32 @@ impl Ctx<'_> {
                         self.error(Diagnostic::new("a gear ratio of zero", e.ratio.as_ref().map_or(head.clone(), |r| r.span())).label("zero").help("the gear ratio is motor angle per joint angle, e.g. 62.6; it may be negative"));
                         continue;
                     }
+                    let electric = match (&e.torque_constant, &e.resistance) {
+                        (None, None) => None,
+                        (Some(k), Some(r)) => {
+                            let (Some(k), Some(r)) = (
+                                self.number(k, "torque constant"),
+                                self.number(r, "resistance"),
+                            ) else {
+                                continue;
+                            };
+                            if k <= 0.0 || r < 0.0 {
+                                let span = if k <= 0.0 {
+                                    e.torque_constant.as_ref()
+                                } else {
+                                    e.resistance.as_ref()
+                                }
+                                .map_or(head.clone(), |n| n.span());
+                                self.error(Diagnostic::new(format!("a motor with torque constant {k} and resistance {r}"), span).label(if k <= 0.0 { "not positive" } else { "negative" }).help("the torque constant (N·m/A, motor side) is positive and the winding resistance (Ω) zero or positive"));
+                                continue;
+                            }
+                            Some((k, r))
+                        }
+                        (Some(x), None) | (None, Some(x)) => {
+                            self.error(Diagnostic::new("a motor needs both `torque_constant` and `resistance`", x.span()).label("only one of the two").help("give torque_constant (N·m/A) and resistance (Ω) together, for the electrical energy with copper losses"));
+                            continue;
+                        }
+                    };
                     if ok {
                         model.rotors.push(Rotor {
                             coordinate: c,
@@ -317,6 +354,7 @@ impl Ctx<'_> {
                             viscous,
                             coulomb_positive: cp,
                             coulomb_negative: cn,
+                            electric,
                         });
                     }
                 }
