@@ -72,6 +72,11 @@ pub enum Shape {
     },
     /// `Result<Pose<S>, IkError>` from a pose and two margins.
     PointsPose,
+    /// `Result<Pose<S>, IkError>` of a motion's pose law (7 numbers).
+    MotionPose,
+    /// `Result<Pose<S>, IkError>` of a motion's point laws (9 numbers, through
+    /// `tool_pose_from_points`).
+    MotionPoints,
 }
 
 /// One generated function: its signature, documentation and program.
@@ -286,6 +291,7 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
         }
         None => None,
     };
+    functions.extend(crate::motion::derive_functions(&model, &m.tree)?);
     drop(m);
     Ok(Compiled {
         model,

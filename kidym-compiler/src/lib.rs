@@ -20,6 +20,7 @@ pub mod eval;
 pub mod ik;
 pub mod mech;
 pub mod model;
+pub mod motion;
 pub mod reference;
 pub mod sym;
 

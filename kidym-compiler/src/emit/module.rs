@@ -46,6 +46,47 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             pub const SOURCE: &str = include_str!(#p);
         }
     });
+    let motion_items = (!m.motions.is_empty()).then(|| {
+        let names: Vec<&str> = m.motions.iter().map(|x| x.name.as_str()).collect();
+        let durations = m.motions.iter().map(|x| float(x.duration));
+        let n = Literal::usize_unsuffixed(names.len());
+        let last = names.len() - 1;
+        let arms = names.iter().enumerate().map(|(i, name)| {
+            let f = format_ident!("motion_{}", name);
+            if i == last {
+                quote!(_ => #f(t))
+            } else {
+                let i = Literal::usize_unsuffixed(i);
+                quote!(#i => #f(t))
+            }
+        });
+        quote! {
+            /// The motions of the model file, in order.
+            pub const MOTIONS: [&str; #n] = [#(#names),*];
+            /// Their durations, s.
+            pub const DURATIONS: [f64; #n] = [#(#durations),*];
+
+            /// One of the model's motions, for the runtime (`kidym::runtime::motion::ToolMotion`).
+            #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+            pub struct Motion(usize);
+
+            /// The motion named `name`.
+            pub fn motion(name: &str) -> Option<Motion> {
+                MOTIONS.iter().position(|m| *m == name).map(Motion)
+            }
+
+            impl #runtime::motion::ToolMotion for Motion {
+                fn duration(&self) -> f64 {
+                    DURATIONS[self.0]
+                }
+                fn pose<S: #runtime::Scalar>(&self, t: S) -> Result<#runtime::Pose<S>, #runtime::ik::IkError> {
+                    match self.0 {
+                        #(#arms,)*
+                    }
+                }
+            }
+        }
+    });
     let cx = Context {
         runtime,
         dof: m.dof(),
@@ -155,6 +196,8 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             pub const DRIVE_BOUNDS: [Option<f64>; #dof] = [#(#bounds),*];
 
             #ik_items
+
+            #motion_items
 
             #(#functions)*
 

@@ -175,21 +175,8 @@ pub fn derive_functions(
             });
             world.push(v);
         }
-        // The points' coordinates in the tool frame.
         let tool_at = tree.bodies[spec.tool];
-        let body = pts.map(|p| {
-            let pt = &model.points[p];
-            let at = tree.bodies[pt.body];
-            // point in its node frame, then in the tool frame (same node, checked below)
-            let in_node = at.offset.apply(pt.at);
-            let inv = tool_at.offset;
-            let d = [
-                in_node[0] - inv.p[0],
-                in_node[1] - inv.p[1],
-                in_node[2] - inv.p[2],
-            ];
-            [0, 1, 2].map(|i| (0..3).map(|k| inv.r[k][i] * d[k]).sum::<f64>())
-        });
+        let body = tool_points(model, tree, spec.tool, pts);
         for &p in &pts {
             if tree.bodies[model.points[p].body].node != tool_at.node {
                 return Err(Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it"));
@@ -242,4 +229,17 @@ fn internal(e: crate::sym::lower::MissingInput) -> Diagnostic {
         e.0
     ))
     .help("this is a bug in kidym; please report it with the model file")
+}
+
+/// The coordinates, in the tool body's frame, of the points `pts` (fixed to the tool's link).
+pub fn tool_points(model: &Model, tree: &JointTree, tool: usize, pts: [usize; 3]) -> [[f64; 3]; 3] {
+    let tool_at = tree.bodies[tool];
+    pts.map(|p| {
+        let pt = &model.points[p];
+        // the point in its link's frame, then in the tool frame (same link)
+        let in_node = tree.bodies[pt.body].offset.apply(pt.at);
+        let inv = tool_at.offset;
+        let d = [in_node[0] - inv.p[0], in_node[1] - inv.p[1], in_node[2] - inv.p[2]];
+        [0, 1, 2].map(|i| (0..3).map(|k| inv.r[k][i] * d[k]).sum::<f64>())
+    })
 }

@@ -99,6 +99,8 @@ pub enum Symbol {
     Coordinate(usize),
     /// Time `t`.
     Time,
+    /// A motion helper (`let`), inlined.
+    Inline(Box<Expr>),
 }
 
 /// An expression tree node with its span.
@@ -481,6 +483,7 @@ impl Expr {
     pub fn is_constant(&self) -> bool {
         match &self.kind {
             ExprKind::Num(_) => true,
+            ExprKind::Name(Symbol::Inline(e)) => e.is_constant(),
             ExprKind::Name(s) => matches!(s, Symbol::Const(_)),
             ExprKind::Neg(e) => e.is_constant(),
             ExprKind::Binary(_, a, b) => a.is_constant() && b.is_constant(),
@@ -495,6 +498,7 @@ impl Expr {
             ExprKind::Name(Symbol::Const(v)) => S::cst(*v),
             ExprKind::Name(Symbol::Coordinate(i)) => q[*i],
             ExprKind::Name(Symbol::Time) => t,
+            ExprKind::Name(Symbol::Inline(e)) => e.eval(q, t),
             ExprKind::Name(Symbol::Unresolved(_)) => S::cst(f64::NAN),
             ExprKind::Neg(e) => -e.eval(q, t),
             ExprKind::Binary(op, a, b) => {

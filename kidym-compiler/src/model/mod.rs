@@ -15,6 +15,7 @@ mod source;
 mod validate;
 mod validate_elements;
 mod validate_ik;
+mod validate_motion;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use expr::{Expr, ExprKind, Symbol};
@@ -49,6 +50,41 @@ pub struct Model {
     pub forces: Vec<Force>,
     /// `[ik]` and `[configurations]`, if the model asks for inverse kinematics.
     pub ik: Option<IkSpec>,
+    /// The tool motions (`[[motion]]`).
+    pub motions: Vec<Motion>,
+}
+
+/// A tool motion: the tool's pose over `[0, duration]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// Its name.
+    pub name: String,
+    /// Its duration, s.
+    pub duration: f64,
+    /// The law.
+    pub law: MotionLaw,
+    /// Span of the law in the file (for messages about it).
+    pub span: std::ops::Range<usize>,
+}
+
+/// How a motion is given.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MotionLaw {
+    /// The positions of the three `[ik] points`, in their order, as expressions of `t`.
+    Points([[Expr; 3]; 3]),
+    /// The tool frame as elementary transforms whose amounts are expressions of `t`.
+    Pose(Vec<MotionStep>),
+}
+
+/// One elementary transform of a motion's pose law.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionStep {
+    /// Shift or rotation.
+    pub motion: StepKind,
+    /// The unit axis.
+    pub axis: [f64; 3],
+    /// The amount, an expression of `t`.
+    pub amount: Expr,
 }
 
 /// What `[ik]` and `[configurations]` ask for.

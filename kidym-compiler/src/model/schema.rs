@@ -77,6 +77,26 @@ pub struct RawFile {
     /// `[configurations]`, in file order.
     #[serde(default)]
     pub configurations: IndexMap<Str, Spanned<RawConfiguration>>,
+    /// `[[motion]]`
+    #[serde(default, rename = "motion")]
+    pub motions: Vec<Spanned<RawMotion>>,
+}
+
+/// `[[motion]]`: a tool motion, as laws of time.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMotion {
+    /// The motion's name.
+    pub name: Str,
+    /// Its duration, s.
+    pub duration: Num,
+    /// Helper expressions of `t`, in order (each may use the ones before).
+    #[serde(default, rename = "let")]
+    pub helpers: IndexMap<Str, Num>,
+    /// The laws of the three tool points of `[ik] points`: name → [x, y, z].
+    pub points: Option<Spanned<IndexMap<Str, NumList>>>,
+    /// The tool's pose as a frame of elementary transforms of `t`, from the absolute frame.
+    pub pose: Option<Str>,
 }
 
 /// `[ik]`: how inverse kinematics is derived.

@@ -132,6 +132,8 @@ pub(crate) enum Scope {
     Coordinates,
     /// Also the coordinates and time `t` (given forces).
     CoordinatesAndTime,
+    /// Time `t` and the motion's helpers, no coordinates (motion laws).
+    Motion,
 }
 
 /// Validation state: the source, the problems found so far, the names defined so far.
@@ -151,6 +153,8 @@ pub(crate) struct Ctx<'a> {
     /// Coordinates named in a frame that failed validation (already reported): not also
     /// reported as unused.
     pub(crate) excused: HashSet<usize>,
+    /// The `let` helpers of the motion being validated, in order.
+    pub(crate) helpers: Vec<(String, Expr)>,
 }
 
 impl<'a> Ctx<'a> {
@@ -164,6 +168,7 @@ impl<'a> Ctx<'a> {
             coordinates: Vec::new(),
             coordinate_spans: Vec::new(),
             excused: HashSet::new(),
+            helpers: Vec::new(),
         }
     }
 
@@ -207,6 +212,7 @@ impl<'a> Ctx<'a> {
             rotors: Vec::new(),
             forces: Vec::new(),
             ik: None,
+            motions: Vec::new(),
         };
         model.parameters = raw
             .parameters
@@ -220,6 +226,7 @@ impl<'a> Ctx<'a> {
         self.elements(raw, &mut model);
         self.limits(raw, &mut model);
         model.ik = self.ik(raw, &model);
+        model.motions = self.motions(raw, &model);
         joints_found.then_some(model)
     }
 
@@ -315,6 +322,21 @@ impl<'a> Ctx<'a> {
         if name == "pi" {
             return Ok(Symbol::Const(std::f64::consts::PI));
         }
+        if scope == Scope::Motion {
+            if let Some((_, e)) = self.helpers.iter().find(|(n, _)| n == name) {
+                return Ok(Symbol::Inline(Box::new(e.clone())));
+            }
+            if name == "t" {
+                return Ok(Symbol::Time);
+            }
+            if self.coordinates.iter().any(|c| c == name) {
+                return Err(Some(
+                    Diagnostic::new(format!("coordinate `{name}` in a motion"), span.clone())
+                        .label("a motion is a law of time")
+                        .help("a motion gives the tool's pose as a function of t; the coordinates follow from it by inverse kinematics"),
+                ));
+            }
+        }
         if let Some(i) = self.coordinates.iter().position(|c| c == name) {
             return if scope == Scope::Constant {
                 Err(Some(
@@ -347,8 +369,13 @@ impl<'a> Ctx<'a> {
                 .help(format!("`{name}` is defined on line {line}; a parameter may use only the parameters above it: move it up"))));
         }
         let mut known: Vec<&str> = self.params.keys().map(String::as_str).collect();
-        if scope != Scope::Constant {
-            known.extend(self.coordinates.iter().map(String::as_str));
+        match scope {
+            Scope::Constant => {}
+            Scope::Motion => {
+                known.extend(self.helpers.iter().map(|(n, _)| n.as_str()));
+                known.push("t");
+            }
+            _ => known.extend(self.coordinates.iter().map(String::as_str)),
         }
         known.push("pi");
         known.sort();
@@ -358,6 +385,8 @@ impl<'a> Ctx<'a> {
         };
         let what = if scope == Scope::Constant {
             "not a parameter or constant"
+        } else if scope == Scope::Motion {
+            "not a parameter, helper, t or constant"
         } else {
             "not a parameter, coordinate or constant"
         };
@@ -689,6 +718,13 @@ impl<'a> Ctx<'a> {
     }
 
     fn step(&mut self, r: &RawStep) -> Option<Step> {
+        let (motion, axis, amount) = self.elementary(r, Scope::Coordinates)?;
+        let value = self.affine(&amount)?;
+        Some(Step { motion, axis, value })
+    }
+
+    /// An elementary transform's kind, unit axis and amount (resolved in `amount_scope`).
+    pub(crate) fn elementary(&mut self, r: &RawStep, amount_scope: Scope) -> Option<(StepKind, [f64; 3], Expr)> {
         let (motion, axis, nargs) = match r.name.as_str() {
             "tx" => (StepKind::Shift, Some([1.0, 0.0, 0.0]), 1),
             "ty" => (StepKind::Shift, Some([0.0, 1.0, 0.0]), 1),
@@ -743,11 +779,7 @@ impl<'a> Ctx<'a> {
         let mut args = Vec::new();
         let mut ok = true;
         for (k, a) in r.args.iter().enumerate() {
-            let scope = if k + 1 == nargs {
-                Scope::Coordinates
-            } else {
-                Scope::Constant
-            };
+            let scope = if k + 1 == nargs { amount_scope } else { Scope::Constant };
             let mut a = a.clone();
             ok &= self.resolve(&mut a, scope);
             args.push(a);
@@ -772,12 +804,7 @@ impl<'a> Ctx<'a> {
                 [v[0] / len, v[1] / len, v[2] / len]
             }
         };
-        let value = self.affine(&args[nargs - 1])?;
-        Some(Step {
-            motion,
-            axis,
-            value,
-        })
+        Some((motion, axis, args.swap_remove(nargs - 1)))
     }
 
     /// The amount of a step as `scale · q + offset`.
@@ -1042,6 +1069,7 @@ impl Expr {
             ExprKind::Name(Symbol::Coordinate(i)) => coordinates[*i],
             ExprKind::Name(Symbol::Time) => time.unwrap_or_else(|| g.cst(f64::NAN)),
             ExprKind::Name(Symbol::Unresolved(_)) => g.cst(f64::NAN),
+            ExprKind::Name(Symbol::Inline(e)) => e.to_graph(g, coordinates, time),
             ExprKind::Neg(a) => {
                 let a = a.to_graph(g, coordinates, time);
                 g.neg(a)

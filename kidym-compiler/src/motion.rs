@@ -1,0 +1,111 @@
+//! Tool motions (`[[motion]]`) as functions of time: checked, then lowered like everything
+//! else.
+//!
+//! A pose law becomes `motion_<name>(t) -> Result<Pose<S>, IkError>` directly (position and
+//! half-angle quaternion of its elementary transforms); point laws become the three points'
+//! positions, which the generated wrapper turns into the tool pose with
+//! `tool_pose_from_points`. Evaluated on a jet of `t`, either gives the pose with its exact
+//! velocity and acceleration.
+
+use crate::compile::{ArgGroup, Function, Shape};
+use crate::mech::spatial::{self, M3, Q4, V3};
+use crate::mech::tree::JointTree;
+use crate::model::{Diagnostic, Model, Motion, MotionLaw, StepKind};
+use crate::sym::{ExprId, Graph};
+
+/// How many instants of a motion are checked at compile time.
+const CHECKS: usize = 201;
+
+/// The functions of every motion of `model`, after checking that each is defined (finite)
+/// over its duration and, for point laws, that the points move as the rigid tool.
+pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>, Diagnostic> {
+    let mut out = Vec::new();
+    for m in &model.motions {
+        check(model, tree, m)?;
+        let mut g = Graph::new();
+        let t = g.var("t");
+        let (outputs, shape) = match &m.law {
+            MotionLaw::Pose(steps) => {
+                let mut r: M3 = spatial::mconst(&mut g, &crate::mech::spatial::Iso::IDENTITY.r);
+                let mut p: V3 = spatial::zero3(&mut g);
+                let mut q: Q4 = spatial::qconst(&mut g, [1.0, 0.0, 0.0, 0.0]);
+                for s in steps {
+                    let a = s.amount.to_graph(&mut g, &[], Some(t));
+                    match s.motion {
+                        StepKind::Shift => {
+                            let d = spatial::vconst_mul(&mut g, a, s.axis);
+                            let rd = spatial::mv(&mut g, &r, d);
+                            p = spatial::vadd(&mut g, p, rd);
+                        }
+                        StepKind::Rotate => {
+                            let (c, sn) = (g.cos(a), g.sin(a));
+                            let rot = spatial::rotation(&mut g, s.axis, c, sn);
+                            r = spatial::mm(&mut g, &r, &rot);
+                            let half = g.scale(0.5, a);
+                            let (hc, hs) = (g.cos(half), g.sin(half));
+                            let u = spatial::vconst_mul(&mut g, hs, s.axis);
+                            q = spatial::qmul(&mut g, q, [hc, u[0], u[1], u[2]]);
+                        }
+                    }
+                }
+                (vec![p[0], p[1], p[2], q[0], q[1], q[2], q[3]], Shape::MotionPose)
+            }
+            MotionLaw::Points(laws) => {
+                let v: Vec<ExprId> = laws.iter().flatten().map(|e| e.to_graph(&mut g, &[], Some(t))).collect();
+                (v, Shape::MotionPoints)
+            }
+        };
+        let tv = g.var_id("t").expect("declared");
+        let program = g.lower(&format!("motion_{}", m.name), &[tv], &outputs).map_err(|e| {
+            Diagnostic::whole_file(format!("internal error: motion `{}` depends on `{}`", m.name, e.0)).help("this is a bug in kidym; please report it with the model file")
+        })?;
+        let how = if matches!(m.law, MotionLaw::Pose(_)) { "its pose law" } else { "its three point laws" };
+        out.push(Function {
+            name: format!("motion_{}", m.name),
+            doc: format!("The tool's pose in motion `{}` at time `t` ({} s long), from {how}; on jets of `t`, with its exact velocity and acceleration.", m.name, m.duration),
+            args: vec![ArgGroup::Time],
+            shape,
+            program,
+        });
+    }
+    Ok(out)
+}
+
+/// A motion's laws are finite over its duration; point laws keep the tool's shape.
+fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> {
+    let spec = model.ik.as_ref().ok_or_else(|| Diagnostic::new(format!("motion `{}` needs [ik]", m.name), m.span.clone()))?;
+    for k in 0..CHECKS {
+        let t = m.duration * k as f64 / (CHECKS - 1) as f64;
+        let bad = |what: &str| {
+            Diagnostic::new(format!("motion `{}` is not defined at t = {t} s", m.name), m.span.clone())
+                .label(format!("{what} is not a finite number there"))
+                .help("check for division by zero, sqrt or ln of a negative number, acos/asin beyond ±1 within the duration")
+        };
+        match &m.law {
+            MotionLaw::Pose(steps) => {
+                if steps.iter().any(|s| !s.amount.eval::<f64>(&[], t).is_finite()) {
+                    return Err(bad("a transform's amount"));
+                }
+            }
+            MotionLaw::Points(laws) => {
+                let pos: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| laws[i][j].eval::<f64>(&[], t)));
+                if pos.iter().flatten().any(|x| !x.is_finite()) {
+                    return Err(bad("a point's position"));
+                }
+                let Some(pts) = spec.points else { continue };
+                let body = crate::ik::tool_points(model, tree, spec.tool, pts);
+                for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+                    let d = |p: &[[f64; 3]; 3]| ((0..3).map(|i| (p[b][i] - p[a][i]).powi(2)).sum::<f64>()).sqrt();
+                    let (got, want) = (d(&pos), d(&body));
+                    if (got - want).abs() > spec.point_tolerance {
+                        let (na, nb) = (&model.points[pts[a]].name, &model.points[pts[b]].name);
+                        return Err(Diagnostic::new(format!("the point laws of motion `{}` do not keep the tool rigid", m.name), m.span.clone())
+                            .label(format!("|{na}{nb}| is {got:.6} m at t = {t} s"))
+                            .help(format!("the tool holds {na} and {nb} {want:.6} m apart (off by {:.3e} m, tolerance {:.1e} m); the three laws must move the points as one rigid body", (got - want).abs(), spec.point_tolerance)));
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
