@@ -1,0 +1,224 @@
+//! Every configuration side by side along a tool motion: joint laws, driving moments, their
+//! work and further energy measures, feasibility, and the configuration a criterion selects —
+//! the paper's "replicate" and its steps 6–8.
+//!
+//! [`compare`] makes one pass over time. At each sample it evaluates the tool pose on jets,
+//! solves the inverse kinematics of every configuration at once (exact joint rates and
+//! accelerations, no differencing), runs the inverse dynamics of each configuration being
+//! followed and accumulates the integrals by composite Simpson ([`quadrature`], order 4).
+//! A configuration that cannot carry the motion out is marked infeasible with the time and
+//! the reason, and the others go on.
+//!
+//! # The measures
+//! For a configuration with drive values `M_i(t)` and joint rates `q̇_i(t)`, the drive
+//! powers are `p_i = M_i q̇_i` (W) and, over `[0, T]`:
+//! - work of drive i, `A_i = ∫ p_i dt` (the paper's formula 16), and the total `A = Σ A_i`;
+//! - energy drawn without regeneration, `∫ Σ_i max(p_i, 0) dt`: each drive pays for the
+//!   power it delivers and gets nothing back for the power it absorbs;
+//! - absolute energy, `∫ Σ_i |p_i| dt`;
+//! - electrical energy drawn (where every drive has a [`Motor`](crate::Motor)): the motor
+//!   current `i_i = M_i / (G_i k_i)` (joint torque over gear ratio and torque constant), the
+//!   copper loss `R_i i_i²`, the electrical power `p_i + R_i i_i²`, and the energy drawn from
+//!   the supply `∫ Σ_i max(p_i + R_i i_i², 0) dt` — each drive's amplifier draws on its own,
+//!   regenerated power is not returned to the supply or to the other drives;
+//! - peak `|M_i|` (N·m) and peak `|q̇_i|` (rad/s) per drive;
+//! - kinetic energy `T` and potential energy `Π` at the start and the end, the energy
+//!   dissipated `∫ P_diss dt` and the external work `∫ P_ext dt` of given forces.
+//!
+//! The work–energy theorem ties them together: `A + ∫P_ext = (T_end − T_start) +
+//! (Π_end − Π_start) + ∫P_diss`, to the quadrature's accuracy
+//! ([`Measures::balance_residual`]). For a frictionless rest-to-rest motion the total work is
+//! thus `Π_end − Π_start`, whatever the path: the paper's criterion then measures the change
+//! of potential energy; the energy drawn depends on the whole motion.
+//!
+//! The measures that take `max` or `|·|` have kinks where a power changes sign; there
+//! Simpson's rule converges more slowly (order 2 at each kink) — the work and the balance
+//! keep order 4.
+//!
+//! # Example
+//! ```
+//! # #[cfg(feature = "std")] {
+//! use kidym_runtime::compare::{Criterion, Options};
+//! let options = Options { samples: 2001, criterion: Criterion::EnergyDrawn, ..Options::default() };
+//! assert_eq!(options.samples(), 2001);
+//! assert_eq!("energy-drawn".parse::<Criterion>(), Ok(Criterion::EnergyDrawn));
+//! # }
+//! ```
+//! (`compare` itself needs a model: see the tests of the `kidym` package.)
+
+pub mod quadrature;
+
+#[cfg(feature = "std")]
+mod outcome;
+#[cfg(feature = "std")]
+mod pass;
+#[cfg(feature = "std")]
+mod select;
+
+#[cfg(feature = "std")]
+pub use outcome::{
+    Comparison, Configuration, Crossing, Infeasibility, Measures, Reason, Samples, Selection,
+};
+#[cfg(feature = "std")]
+pub use pass::{JUMP_TOLERANCE, compare};
+#[cfg(feature = "std")]
+pub use select::select;
+
+use core::fmt;
+
+/// What "least energy" means when one configuration is selected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Criterion {
+    /// The least `|total work|` of the drives — the paper's criterion (the default).
+    #[default]
+    TotalWork,
+    /// The least energy drawn without regeneration, `∫ Σ max(M_i q̇_i, 0) dt`.
+    EnergyDrawn,
+    /// The least absolute energy, `∫ Σ |M_i q̇_i| dt`.
+    EnergyAbsolute,
+    /// The least electrical energy drawn from the supply, with copper losses. Needs motor
+    /// constants on every drive; without them the comparison selects by
+    /// [`Criterion::EnergyDrawn`] and says so.
+    Electrical,
+    /// The smallest largest `|M_i|` over the motion and the drives.
+    PeakDrive,
+}
+
+impl Criterion {
+    /// Every criterion, in the order of the documentation.
+    pub const ALL: [Criterion; 5] = [
+        Criterion::TotalWork,
+        Criterion::EnergyDrawn,
+        Criterion::EnergyAbsolute,
+        Criterion::Electrical,
+        Criterion::PeakDrive,
+    ];
+
+    /// The criterion's name on the command line and in JSON: `total-work`, `energy-drawn`,
+    /// `energy-absolute`, `electrical`, `peak-drive`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Criterion::TotalWork => "total-work",
+            Criterion::EnergyDrawn => "energy-drawn",
+            Criterion::EnergyAbsolute => "energy-absolute",
+            Criterion::Electrical => "electrical",
+            Criterion::PeakDrive => "peak-drive",
+        }
+    }
+
+    /// What the criterion minimises, in words (with its unit).
+    pub fn description(self) -> &'static str {
+        match self {
+            Criterion::TotalWork => "least |total work| of the drives, J (the paper's)",
+            Criterion::EnergyDrawn => "least energy drawn without regeneration, J",
+            Criterion::EnergyAbsolute => "least absolute energy, J",
+            Criterion::Electrical => "least electrical energy drawn, with copper losses, J",
+            Criterion::PeakDrive => "least peak |drive value|, N·m",
+        }
+    }
+}
+
+impl fmt::Display for Criterion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// An unknown criterion name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnknownCriterion;
+
+impl fmt::Display for UnknownCriterion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("unknown criterion; the criteria are ")?;
+        for (k, c) in Criterion::ALL.iter().enumerate() {
+            if k > 0 {
+                f.write_str(", ")?;
+            }
+            f.write_str(c.name())?;
+        }
+        Ok(())
+    }
+}
+
+impl core::str::FromStr for Criterion {
+    type Err = UnknownCriterion;
+    /// Parses [`Criterion::name`] (case-insensitive, `_` for `-` accepted).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Criterion::ALL
+            .into_iter()
+            .find(|c| {
+                c.name().len() == s.len()
+                    && c.name()
+                        .bytes()
+                        .zip(s.bytes())
+                        .all(|(a, b)| a == b.to_ascii_lowercase() || (a == b'-' && b == b'_'))
+            })
+            .ok_or(UnknownCriterion)
+    }
+}
+
+/// How to compare.
+#[cfg(feature = "std")]
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// The number of samples over `[0, T]`, ends included: `t_k = k T / (N − 1)`. Composite
+    /// Simpson needs an even number of intervals, so an even number is rounded up to the next
+    /// odd one, and fewer than 3 become 3 ([`Options::samples`] gives the number used).
+    /// Default 1001.
+    pub samples: usize,
+    /// The selection criterion. Default: the paper's, [`Criterion::TotalWork`].
+    pub criterion: Criterion,
+    /// The configurations to follow (numbers as in `ArmModel::configuration_name`, in the
+    /// order to report them); `None`: all.
+    pub configurations: Option<std::vec::Vec<usize>>,
+    /// Whether to keep the sampled joint laws and drive values of the feasible
+    /// configurations (for export: `report::write_csv`). Default `false`.
+    pub keep_samples: bool,
+    /// Two configurations tie when their criterion values differ by at most this, relative
+    /// to the larger. Default `1e-9`.
+    pub tie_tolerance: f64,
+    /// The motion's name, for the reports (`None`: unnamed).
+    pub label: Option<std::string::String>,
+}
+
+#[cfg(feature = "std")]
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            samples: 1001,
+            criterion: Criterion::TotalWork,
+            configurations: None,
+            keep_samples: false,
+            tie_tolerance: 1e-9,
+            label: None,
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl Options {
+    /// The number of samples used: [`Options::samples`] made odd and at least 3.
+    pub fn samples(&self) -> usize {
+        quadrature::odd_samples(self.samples)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn criterion_names_round_trip() {
+        for c in Criterion::ALL {
+            assert_eq!(c.name().parse::<Criterion>(), Ok(c));
+        }
+        assert_eq!("Total_Work".parse::<Criterion>(), Ok(Criterion::TotalWork));
+        assert_eq!("work".parse::<Criterion>(), Err(UnknownCriterion));
+        #[cfg(feature = "std")]
+        {
+            use std::string::ToString;
+            assert!(UnknownCriterion.to_string().ends_with("electrical, peak-drive"));
+        }
+    }
+}
