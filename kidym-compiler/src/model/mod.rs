@@ -10,12 +10,15 @@
 
 pub mod diagnostic;
 pub mod expr;
+mod expr_graph;
 pub mod schema;
 mod source;
 mod validate;
+mod validate_bodies;
 mod validate_elements;
 mod validate_ik;
 mod validate_motion;
+mod validate_values;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use expr::{Expr, ExprKind, Symbol};

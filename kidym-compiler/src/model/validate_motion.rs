@@ -17,11 +17,22 @@ impl Ctx<'_> {
             let m = m.get_ref();
             let name = m.name.get_ref();
             if !is_identifier(name) {
-                self.error(Diagnostic::new(format!("motion name `{name}` is not an identifier"), m.name.span()).label("not an identifier").help("name motions like spiral, weld_seam: they name generated functions"));
+                self.error(
+                    Diagnostic::new(
+                        format!("motion name `{name}` is not an identifier"),
+                        m.name.span(),
+                    )
+                    .label("not an identifier")
+                    .help("name motions like spiral, weld_seam: they name generated functions"),
+                );
                 continue;
             }
             if out.iter().any(|o| &o.name == name) {
-                self.error(Diagnostic::new(format!("two motions are named `{name}`"), m.name.span()).label("second motion of this name").help("motion names must be unique"));
+                self.error(
+                    Diagnostic::new(format!("two motions are named `{name}`"), m.name.span())
+                        .label("second motion of this name")
+                        .help("motion names must be unique"),
+                );
                 continue;
             }
             if model.ik.is_none() {
@@ -36,17 +47,35 @@ impl Ctx<'_> {
         out
     }
 
-    fn motion(&mut self, m: &RawMotion, head: std::ops::Range<usize>, model: &Model) -> Option<Motion> {
+    fn motion(
+        &mut self,
+        m: &RawMotion,
+        head: std::ops::Range<usize>,
+        model: &Model,
+    ) -> Option<Motion> {
         let name = m.name.get_ref();
         let duration = self.number(&m.duration, "duration")?;
         if duration <= 0.0 {
-            self.error(Diagnostic::new(format!("motion `{name}` lasts {duration} s"), m.duration.span()).label("not positive").help("a duration is a positive number of seconds"));
+            self.error(
+                Diagnostic::new(
+                    format!("motion `{name}` lasts {duration} s"),
+                    m.duration.span(),
+                )
+                .label("not positive")
+                .help("a duration is a positive number of seconds"),
+            );
             return None;
         }
         // helpers: each may use t, the parameters and the helpers before it
         for (k, v) in &m.helpers {
             let n = k.get_ref();
-            if !is_identifier(n) || n == "t" || n == "pi" || super::expr::Function::by_name(n).is_some() || self.params.contains_key(n) || self.coordinates.contains(n) {
+            if !is_identifier(n)
+                || n == "t"
+                || n == "pi"
+                || super::expr::Function::by_name(n).is_some()
+                || self.params.contains_key(n)
+                || self.coordinates.contains(n)
+            {
                 self.error(Diagnostic::new(format!("helper name `{n}` is not free"), k.span()).label("already a name").help("helpers are identifiers other than t, pi, the functions, the parameters and the coordinates"));
                 return None;
             }
@@ -65,29 +94,66 @@ impl Ctx<'_> {
                 return None;
             }
         };
-        let span = m.points.as_ref().map(|p| p.span()).or(m.pose.as_ref().map(|p| p.span())).unwrap_or_default();
-        Some(Motion { name: name.clone(), duration, law, span })
+        let span = m
+            .points
+            .as_ref()
+            .map(|p| p.span())
+            .or(m.pose.as_ref().map(|p| p.span()))
+            .unwrap_or_default();
+        Some(Motion {
+            name: name.clone(),
+            duration,
+            law,
+            span,
+        })
     }
 
-    fn point_laws(&mut self, points: &Spanned<indexmap::IndexMap<super::schema::Str, super::schema::NumList>>, model: &Model) -> Option<[[Expr; 3]; 3]> {
+    fn point_laws(
+        &mut self,
+        points: &Spanned<indexmap::IndexMap<super::schema::Str, super::schema::NumList>>,
+        model: &Model,
+    ) -> Option<[[Expr; 3]; 3]> {
         let Some(ik_points) = model.ik.as_ref().and_then(|ik| ik.points) else {
-            self.error(Diagnostic::new("point laws need the three tool points of [ik] points", points.span()).label("which points?").help("name three points fixed in the tool in [ik]: points = [\"K\", \"E\", \"D\"]"));
+            self.error(
+                Diagnostic::new(
+                    "point laws need the three tool points of [ik] points",
+                    points.span(),
+                )
+                .label("which points?")
+                .help(
+                    "name three points fixed in the tool in [ik]: points = [\"K\", \"E\", \"D\"]",
+                ),
+            );
             return None;
         };
-        let names: Vec<&str> = ik_points.iter().map(|&i| model.points[i].name.as_str()).collect();
+        let names: Vec<&str> = ik_points
+            .iter()
+            .map(|&i| model.points[i].name.as_str())
+            .collect();
         let mut laws: [Option<[Expr; 3]>; 3] = [None, None, None];
         let mut ok = true;
         for (k, v) in points.get_ref() {
             let Some(i) = names.iter().position(|n| n == k.get_ref()) else {
                 let help = match closest(k.get_ref(), names.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`? the tool points are {}", names.join(", ")),
+                    Some(c) => format!(
+                        "did you mean `{c}`? the tool points are {}",
+                        names.join(", ")
+                    ),
                     None => format!("the tool points of [ik] points are {}", names.join(", ")),
                 };
-                self.error(Diagnostic::new(format!("`{}` is not a tool point", k.get_ref()), k.span()).label("not in [ik] points").help(help));
+                self.error(
+                    Diagnostic::new(format!("`{}` is not a tool point", k.get_ref()), k.span())
+                        .label("not in [ik] points")
+                        .help(help),
+                );
                 ok = false;
                 continue;
             };
-            let Some(items) = self.three(v, &format!("the law of `{}`", k.get_ref()), "write [x(t), y(t), z(t)]") else {
+            let Some(items) = self.three(
+                v,
+                &format!("the law of `{}`", k.get_ref()),
+                "write [x(t), y(t), z(t)]",
+            ) else {
                 ok = false;
                 continue;
             };
@@ -102,9 +168,16 @@ impl Ctx<'_> {
                 laws[i] = Some(l);
             }
         }
-        let missing: Vec<&str> = (0..3).filter(|&i| laws[i].is_none()).map(|i| names[i]).collect();
+        let missing: Vec<&str> = (0..3)
+            .filter(|&i| laws[i].is_none())
+            .map(|i| names[i])
+            .collect();
         if ok && !missing.is_empty() {
-            self.error(Diagnostic::new(format!("no law for {}", missing.join(", ")), points.span()).label("all three points move").help(format!("give the laws of {}", names.join(", "))));
+            self.error(
+                Diagnostic::new(format!("no law for {}", missing.join(", ")), points.span())
+                    .label("all three points move")
+                    .help(format!("give the laws of {}", names.join(", "))),
+            );
             return None;
         }
         let [a, b, c] = laws;
@@ -122,7 +195,11 @@ impl Ctx<'_> {
         let mut steps = Vec::new();
         for r in raw {
             let (motion, axis, amount) = self.elementary(&r, Scope::Motion)?;
-            steps.push(MotionStep { motion, axis, amount });
+            steps.push(MotionStep {
+                motion,
+                axis,
+                amount,
+            });
         }
         Some(steps)
     }

@@ -1,0 +1,62 @@
+//! Expressions into the symbolic graph.
+
+use super::expr::{Expr, ExprKind, Symbol};
+use crate::sym::Graph;
+
+impl Expr {
+    /// Builds the expression in a graph; `coordinates[i]` is the node of coordinate `i`,
+    /// `time` the node of `t` (unused names become NaN, which validation rules out).
+    pub fn to_graph(
+        &self,
+        g: &mut Graph,
+        coordinates: &[crate::sym::ExprId],
+        time: Option<crate::sym::ExprId>,
+    ) -> crate::sym::ExprId {
+        use super::expr::{BinOp, Function};
+        use crate::sym::Func;
+        match &self.kind {
+            ExprKind::Num(v) => g.cst(*v),
+            ExprKind::Name(Symbol::Const(v)) => g.cst(*v),
+            ExprKind::Name(Symbol::Coordinate(i)) => coordinates[*i],
+            ExprKind::Name(Symbol::Time) => time.unwrap_or_else(|| g.cst(f64::NAN)),
+            ExprKind::Name(Symbol::Unresolved(_)) => g.cst(f64::NAN),
+            ExprKind::Name(Symbol::Inline(e)) => e.to_graph(g, coordinates, time),
+            ExprKind::Neg(a) => {
+                let a = a.to_graph(g, coordinates, time);
+                g.neg(a)
+            }
+            ExprKind::Binary(op, a, b) => {
+                let a = a.to_graph(g, coordinates, time);
+                let b = b.to_graph(g, coordinates, time);
+                match op {
+                    BinOp::Add => g.add(a, b),
+                    BinOp::Sub => g.sub(a, b),
+                    BinOp::Mul => g.mul(a, b),
+                    BinOp::Div => g.div(a, b),
+                    BinOp::Pow => g.pow(a, b),
+                }
+            }
+            ExprKind::Call(f, args) => {
+                let x = args[0].to_graph(g, coordinates, time);
+                let f = match f {
+                    Function::Sin => Func::Sin,
+                    Function::Cos => Func::Cos,
+                    Function::Tan => Func::Tan,
+                    Function::Asin => Func::Asin,
+                    Function::Acos => Func::Acos,
+                    Function::Atan => Func::Atan,
+                    Function::Sqrt => Func::Sqrt,
+                    Function::Exp => Func::Exp,
+                    Function::Ln => Func::Ln,
+                    Function::Abs => Func::Abs,
+                    Function::Atan2 => {
+                        let x2 = args[1].to_graph(g, coordinates, time);
+                        return g.atan2(x, x2);
+                    }
+                    Function::Deg => return g.scale(std::f64::consts::PI / 180.0, x),
+                };
+                g.call(f, x)
+            }
+        }
+    }
+}
