@@ -48,18 +48,35 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
                         }
                     }
                 }
-                (vec![p[0], p[1], p[2], q[0], q[1], q[2], q[3]], Shape::MotionPose)
+                (
+                    vec![p[0], p[1], p[2], q[0], q[1], q[2], q[3]],
+                    Shape::MotionPose,
+                )
             }
             MotionLaw::Points(laws) => {
-                let v: Vec<ExprId> = laws.iter().flatten().map(|e| e.to_graph(&mut g, &[], Some(t))).collect();
+                let v: Vec<ExprId> = laws
+                    .iter()
+                    .flatten()
+                    .map(|e| e.to_graph(&mut g, &[], Some(t)))
+                    .collect();
                 (v, Shape::MotionPoints)
             }
         };
         let tv = g.var_id("t").expect("declared");
-        let program = g.lower(&format!("motion_{}", m.name), &[tv], &outputs).map_err(|e| {
-            Diagnostic::whole_file(format!("internal error: motion `{}` depends on `{}`", m.name, e.0)).help("this is a bug in kidym; please report it with the model file")
-        })?;
-        let how = if matches!(m.law, MotionLaw::Pose(_)) { "its pose law" } else { "its three point laws" };
+        let program = g
+            .lower(&format!("motion_{}", m.name), &[tv], &outputs)
+            .map_err(|e| {
+                Diagnostic::whole_file(format!(
+                    "internal error: motion `{}` depends on `{}`",
+                    m.name, e.0
+                ))
+                .help("this is a bug in kidym; please report it with the model file")
+            })?;
+        let how = if matches!(m.law, MotionLaw::Pose(_)) {
+            "its pose law"
+        } else {
+            "its three point laws"
+        };
         out.push(Function {
             name: format!("motion_{}", m.name),
             doc: format!("The tool's pose in motion `{}` at time `t` ({} s long), from {how}; on jets of `t`, with its exact velocity and acceleration.", m.name, m.duration),
@@ -73,7 +90,9 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
 
 /// A motion's laws are finite over its duration; point laws keep the tool's shape.
 fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> {
-    let spec = model.ik.as_ref().ok_or_else(|| Diagnostic::new(format!("motion `{}` needs [ik]", m.name), m.span.clone()))?;
+    let spec = model.ik.as_ref().ok_or_else(|| {
+        Diagnostic::new(format!("motion `{}` needs [ik]", m.name), m.span.clone())
+    })?;
     for k in 0..CHECKS {
         let t = m.duration * k as f64 / (CHECKS - 1) as f64;
         let bad = |what: &str| {
@@ -83,19 +102,26 @@ fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> 
         };
         match &m.law {
             MotionLaw::Pose(steps) => {
-                if steps.iter().any(|s| !s.amount.eval::<f64>(&[], t).is_finite()) {
+                if steps
+                    .iter()
+                    .any(|s| !s.amount.eval::<f64>(&[], t).is_finite())
+                {
                     return Err(bad("a transform's amount"));
                 }
             }
             MotionLaw::Points(laws) => {
-                let pos: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| laws[i][j].eval::<f64>(&[], t)));
+                let pos: [[f64; 3]; 3] = std::array::from_fn(|i| {
+                    std::array::from_fn(|j| laws[i][j].eval::<f64>(&[], t))
+                });
                 if pos.iter().flatten().any(|x| !x.is_finite()) {
                     return Err(bad("a point's position"));
                 }
                 let Some(pts) = spec.points else { continue };
                 let body = crate::ik::tool_points(model, tree, spec.tool, pts);
                 for (a, b) in [(0, 1), (0, 2), (1, 2)] {
-                    let d = |p: &[[f64; 3]; 3]| ((0..3).map(|i| (p[b][i] - p[a][i]).powi(2)).sum::<f64>()).sqrt();
+                    let d = |p: &[[f64; 3]; 3]| {
+                        ((0..3).map(|i| (p[b][i] - p[a][i]).powi(2)).sum::<f64>()).sqrt()
+                    };
                     let (got, want) = (d(&pos), d(&body));
                     if (got - want).abs() > spec.point_tolerance {
                         let (na, nb) = (&model.points[pts[a]].name, &model.points[pts[b]].name);

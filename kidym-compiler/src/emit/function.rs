@@ -154,11 +154,17 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         }
         Shape::MotionPose => {
             let (p, o) = outs.split_at(3);
-            (quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>), quote!(Ok(#runtime::Pose { position: [#(#p),*], orientation: [#(#o),*] })))
+            (
+                quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
+                quote!(Ok(#runtime::Pose { position: [#(#p),*], orientation: [#(#o),*] })),
+            )
         }
         Shape::MotionPoints => {
             let pts = outs.chunks(3).map(|c| quote!([#(#c),*]));
-            (quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>), quote!(tool_pose_from_points(&[#(#pts),*])))
+            (
+                quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
+                quote!(tool_pose_from_points(&[#(#pts),*])),
+            )
         }
         Shape::PointsPose => (
             quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),

@@ -319,7 +319,12 @@ pub struct InterpretedMotion<'a> {
 impl Interpreted {
     /// The motion named `name`, if the model has it.
     pub fn motion(&self, name: &str) -> Option<InterpretedMotion<'_>> {
-        let m = self.compiled.model.motions.iter().find(|m| m.name == name)?;
+        let m = self
+            .compiled
+            .model
+            .motions
+            .iter()
+            .find(|m| m.name == name)?;
         Some(InterpretedMotion {
             model: self,
             function: format!("motion_{name}"),
@@ -334,13 +339,26 @@ impl kidym_runtime::motion::ToolMotion for InterpretedMotion<'_> {
         self.duration
     }
     fn pose<S: Scalar>(&self, t: S) -> Result<Pose<S>, IkError> {
-        let missing = IkError::NoConvergence { iterations: 0, residual: f64::INFINITY };
-        let out = self.model.run_generic(&self.function, &[&[t]]).ok_or(missing)?;
+        let missing = IkError::NoConvergence {
+            iterations: 0,
+            residual: f64::INFINITY,
+        };
+        let out = self
+            .model
+            .run_generic(&self.function, &[&[t]])
+            .ok_or(missing)?;
         if self.points {
-            let p = [[out[0], out[1], out[2]], [out[3], out[4], out[5]], [out[6], out[7], out[8]]];
+            let p = [
+                [out[0], out[1], out[2]],
+                [out[3], out[4], out[5]],
+                [out[6], out[7], out[8]],
+            ];
             self.model.tool_pose_from_points(&p).unwrap_or(Err(missing))
         } else {
-            Ok(Pose { position: [out[0], out[1], out[2]], orientation: [out[3], out[4], out[5], out[6]] })
+            Ok(Pose {
+                position: [out[0], out[1], out[2]],
+                orientation: [out[3], out[4], out[5], out[6]],
+            })
         }
     }
 }
