@@ -2,10 +2,11 @@
 //! work and further energy measures, feasibility, and the configuration a criterion selects —
 //! the paper's "replicate" and its steps 6–8.
 //!
-//! [`compare`] makes one pass over time. At each sample it evaluates the tool pose on jets,
-//! solves the inverse kinematics of every configuration at once (exact joint rates and
-//! accelerations, no differencing), runs the inverse dynamics of each configuration being
-//! followed and accumulates the integrals by composite Simpson ([`quadrature`], order 4).
+//! `compare` (with the `std` feature) makes one pass over time. At each sample it evaluates
+//! the tool pose on jets, solves the inverse kinematics of every configuration at once (exact
+//! joint rates and accelerations, no differencing), runs the inverse dynamics of each
+//! configuration being followed and accumulates the integrals by composite Simpson
+//! ([`quadrature`], order 4; without `std` only the quadrature is here).
 //! A configuration that cannot carry the motion out is marked infeasible with the time and
 //! the reason, and the others go on.
 //!
@@ -27,13 +28,15 @@
 //!
 //! The work–energy theorem ties them together: `A + ∫P_ext = (T_end − T_start) +
 //! (Π_end − Π_start) + ∫P_diss`, to the quadrature's accuracy
-//! ([`Measures::balance_residual`]). For a frictionless rest-to-rest motion the total work is
+//! (`Measures::balance_residual`). For a frictionless rest-to-rest motion the total work is
 //! thus `Π_end − Π_start`, whatever the path: the paper's criterion then measures the change
 //! of potential energy; the energy drawn depends on the whole motion.
 //!
-//! The measures that take `max` or `|·|` have kinks where a power changes sign; there
-//! Simpson's rule converges more slowly (order 2 at each kink) — the work and the balance
-//! keep order 4.
+//! Integrands with kinks — the `max` and `|·|` measures where a power changes sign, the work
+//! and dissipation of Coulomb friction where a rate does — make Simpson's rule converge more
+//! slowly (order 2 from each kink). The work of a smooth motion without Coulomb friction, and
+//! the balance residual always (the kinks cancel in the power balance, whose integrand is
+//! `dT/dt + dΠ/dt`), keep order 4.
 //!
 //! # Example
 //! ```
@@ -218,7 +221,11 @@ mod tests {
         #[cfg(feature = "std")]
         {
             use std::string::ToString;
-            assert!(UnknownCriterion.to_string().ends_with("electrical, peak-drive"));
+            assert!(
+                UnknownCriterion
+                    .to_string()
+                    .ends_with("electrical, peak-drive")
+            );
         }
     }
 }

@@ -31,8 +31,8 @@ pub fn simpson_factor(k: usize, n: usize) -> f64 {
 ///
 /// With an odd number of samples this is the plain composite rule. With an even number
 /// (≥ 4) the last interval is integrated by the three-point rule through the last three
-/// samples, `h/12 (−f₋₃ + 8 f₋₂ + 5 f₋₁)`, which keeps the order 4; two samples give the
-/// trapezoid, fewer give 0.
+/// samples, `h/12 (−f₋₃ + 8 f₋₂ + 5 f₋₁)` (one interval with an `O(h⁴)` error, so the order
+/// stays 4, but cubics are no longer exact); two samples give the trapezoid, fewer give 0.
 ///
 /// ```
 /// use kidym_runtime::compare::quadrature::simpson;
@@ -87,7 +87,10 @@ pub fn simpson(f: &[f64], h: f64) -> f64 {
 /// ```
 pub fn cumulative_simpson(f: &[f64], h: f64, out: &mut [f64]) {
     let n = f.len();
-    assert!(out.len() >= n, "cumulative_simpson: `out` is shorter than `f`");
+    assert!(
+        out.len() >= n,
+        "cumulative_simpson: `out` is shorter than `f`"
+    );
     if n == 0 {
         return;
     }
@@ -121,7 +124,7 @@ pub fn cumulative_simpson(f: &[f64], h: f64, out: &mut [f64]) {
 /// ```
 pub fn odd_samples(requested: usize) -> usize {
     let n = requested.max(3);
-    if n % 2 == 0 { n + 1 } else { n }
+    if n.is_multiple_of(2) { n + 1 } else { n }
 }
 
 #[cfg(test)]
@@ -138,25 +141,26 @@ mod tests {
     }
 
     #[test]
-    fn exact_for_cubics() {
+    fn exact_for_cubics_on_an_even_number_of_intervals() {
         let p = |t: f64| 2.0 - 3.0 * t + 0.5 * t * t + 1.25 * t * t * t;
         let exact = |t: f64| 2.0 * t - 1.5 * t * t + t * t * t / 6.0 + 1.25 * t.powi(4) / 4.0;
         for n in [3, 4, 5, 8, 9, 17, 20] {
             let (f, h) = samples(n, -1.0, 2.0, p);
             let s = simpson(&f[..n], h);
-            assert!((s - (exact(2.0) - exact(-1.0))).abs() < 1e-13, "n = {n}: {s}");
+            // odd n: exact; even n: the last interval's parabola leaves f‴ h⁴ / 24
+            let tol = if n % 2 == 1 { 1e-13 } else { 0.5 * h.powi(4) };
+            assert!((s - (exact(2.0) - exact(-1.0))).abs() < tol, "n = {n}: {s}");
             let mut c = [0.0; 257];
             cumulative_simpson(&f[..n], h, &mut c[..n]);
             for (k, c) in c.iter().enumerate().take(n) {
                 let t = -1.0 + k as f64 * h;
                 // the parabola rule at odd indices is exact for quadratics only; the
                 // cubic term leaves an O(h⁴) error there
-                let tol = if k % 2 == 0 || k + 1 == n {
-                    1e-13
-                } else {
-                    h.powi(4)
-                };
-                assert!((c - (exact(t) - exact(-1.0))).abs() < tol, "n = {n}, k = {k}");
+                let tol = if k % 2 == 0 { 1e-13 } else { h.powi(4) };
+                assert!(
+                    (c - (exact(t) - exact(-1.0))).abs() < tol,
+                    "n = {n}, k = {k}"
+                );
             }
             if n % 2 == 1 {
                 assert_eq!(c[n - 1], s, "n = {n}");

@@ -1,0 +1,110 @@
+//! Selection of one configuration by a criterion.
+
+use super::{Configuration, Criterion, Measures, Selection};
+use std::vec::Vec;
+
+impl Criterion {
+    /// The number this criterion minimises for a configuration's measures: `|total work|`,
+    /// energy drawn, absolute energy, electrical energy (`None` without motor constants),
+    /// or the largest peak `|M_i|`.
+    pub fn value(self, m: &Measures) -> Option<f64> {
+        match self {
+            Criterion::TotalWork => Some(m.total_work.abs()),
+            Criterion::EnergyDrawn => Some(m.energy_drawn),
+            Criterion::EnergyAbsolute => Some(m.energy_absolute),
+            Criterion::Electrical => m.electrical,
+            Criterion::PeakDrive => Some(m.largest_peak_drive().1),
+        }
+    }
+}
+
+/// The feasible configuration with the least value of `criterion`; several when they are
+/// within `tie_tolerance` of the least, relative to the larger of the two values; none when
+/// no configuration is feasible (or none has the criterion's value).
+///
+/// Positions refer to `configurations`.
+pub fn select(
+    configurations: &[Configuration],
+    criterion: Criterion,
+    tie_tolerance: f64,
+) -> Selection {
+    let values: Vec<(usize, f64)> = configurations
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| Some((i, criterion.value(c.measures.as_ref()?)?)))
+        .filter(|(_, v)| v.is_finite())
+        .collect();
+    let Some(least) = values.iter().map(|v| v.1).reduce(f64::min) else {
+        return Selection::NoneFeasible;
+    };
+    let mut tied: Vec<usize> = values
+        .iter()
+        .filter(|(_, v)| v - least <= tie_tolerance * v.abs().max(least.abs()))
+        .map(|v| v.0)
+        .collect();
+    if tied.len() == 1 {
+        Selection::Chosen(tied.pop().unwrap_or_default())
+    } else {
+        Selection::Tie(tied)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::string::String;
+    use std::vec;
+
+    fn config(total: f64, drawn: f64) -> Configuration {
+        Configuration {
+            index: 0,
+            name: String::new(),
+            infeasible: None,
+            measures: Some(Measures {
+                work: vec![total],
+                total_work: total,
+                energy_drawn: drawn,
+                energy_absolute: 2.0 * drawn - total,
+                electrical: None,
+                peak_drive: vec![drawn],
+                peak_rate: vec![1.0],
+                kinetic_start: 0.0,
+                kinetic_end: 0.0,
+                potential_start: 0.0,
+                potential_end: total,
+                dissipated: 0.0,
+                external: 0.0,
+            }),
+            crossings: vec![],
+            samples: None,
+        }
+    }
+
+    #[test]
+    fn least_ties_and_none() {
+        let mut c = vec![
+            config(-3.0, 1.0),
+            config(2.0, 2.5),
+            config(2.0 + 1e-12, 4.0),
+        ];
+        assert_eq!(
+            select(&c, Criterion::TotalWork, 1e-9),
+            Selection::Tie(vec![1, 2])
+        );
+        assert_eq!(
+            select(&c, Criterion::EnergyDrawn, 1e-9),
+            Selection::Chosen(0)
+        );
+        assert_eq!(select(&c, Criterion::PeakDrive, 1e-9), Selection::Chosen(0));
+        assert_eq!(
+            select(&c, Criterion::Electrical, 1e-9),
+            Selection::NoneFeasible
+        );
+        c[1].measures = None;
+        assert_eq!(select(&c, Criterion::TotalWork, 1e-9), Selection::Chosen(2));
+        assert_eq!(
+            select(&[], Criterion::TotalWork, 1e-9),
+            Selection::NoneFeasible
+        );
+    }
+}

@@ -1,0 +1,233 @@
+//! Feasibility: the wrist singularity, joint ranges, rate limits, drive bounds, reach.
+
+use super::*;
+
+/// Where the joint law crosses `q5 = 0`: s(t) = 5/12 for q5 from 0.5 to −0.7.
+#[test]
+fn a_path_through_the_wrist_singularity_stays_continuous_in_the_twin_branch() {
+    let a = [0.4, -0.6, 1.2, 0.4, 0.5, -0.5];
+    let b = [0.9, -0.3, 0.7, 0.9, -0.7, 0.4];
+    let duration = 2.0;
+    let options = Options {
+        keep_samples: true,
+        configurations: Some(vec![0, 2]), // upper, upper_flip
+        ..Options::default()
+    };
+    let m = joint_motion(a, b, duration);
+    let c = compare(&welder::Model, &m, &options);
+    // the time the law reaches q5 = 0, by bisection
+    let (mut lo, mut hi) = (0.0, duration);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if law(a, b, duration, Jet::variable(mid))[4].v > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    for k in &c.configurations {
+        assert!(k.feasible(), "{}: {:?}", k.name, k.infeasible);
+        assert_eq!(k.crossings.len(), 1, "{}", k.name);
+        let x = &k.crossings[0];
+        assert!(
+            x.time > lo && x.time - lo <= c.step() + 1e-12,
+            "{} vs {lo}",
+            x.time
+        );
+        assert_eq!(x.branch, welder::Model.wrist_twin(k.index).unwrap());
+    }
+    // the configuration the law starts in follows the law itself, through the singularity
+    let start = c
+        .configurations
+        .iter()
+        .find(|k| (k.samples.as_ref().unwrap().q[4] - 0.5).abs() < 1e-9)
+        .expect("one configuration starts with q5 = 0.5");
+    let s = start.samples.as_ref().unwrap();
+    let mut worst = [0.0_f64; 3];
+    for j in 0..s.len() {
+        let q = law(a, b, duration, Jet::variable(c.time(j)));
+        for (i, q) in q.iter().enumerate() {
+            let d = [
+                s.q[6 * j + i] - q.v,
+                s.qd[6 * j + i] - q.d1,
+                s.qdd[6 * j + i] - q.d2,
+            ];
+            for (w, d) in worst.iter_mut().zip(d) {
+                *w = w.max(d.abs());
+            }
+        }
+    }
+    eprintln!("through the wrist singularity: |Δq|, |Δq̇|, |Δq̈| ≤ {worst:?}");
+    assert!(
+        worst[0] < 1e-9 && worst[1] < 1e-6 && worst[2] < 1e-3,
+        "{worst:?}"
+    );
+    let text = report::table(&c);
+    assert!(
+        text.contains("continues in upper's branch at t = "),
+        "{text}"
+    );
+}
+
+#[test]
+fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
+    // With a spherical wrist the reach margins (shoulder, elbow, wrist) depend on the pose
+    // alone, so they are the same for every configuration; what one configuration alone can
+    // leave is its joint ranges. Here only back_lower_flip's q4 passes −190°.
+    let (a, b) = (
+        [0.4, -0.6, 1.2, 2.6, 0.9, -0.5],
+        [0.6, -0.5, 1.0, 2.8, 1.1, 0.4],
+    );
+    let options = Options {
+        keep_samples: true,
+        ..Options::default()
+    };
+    let c = compare(&welder::Model, &joint_motion(a, b, 2.0), &options);
+    let bad: Vec<&str> = c
+        .configurations
+        .iter()
+        .filter(|k| !k.feasible())
+        .map(|k| k.name.as_str())
+        .collect();
+    assert_eq!(bad, ["back_lower_flip"], "{}", report::table(&c));
+    let k = &c.configurations[position(&c, "back_lower_flip")];
+    let why = k.infeasible.as_ref().unwrap();
+    let (lo, _) = welder::Model.range(3).unwrap();
+    match &why.reason {
+        Reason::Range {
+            coordinate, value, ..
+        } => assert!(coordinate == "q4" && *value < lo),
+        r => panic!("{r:?}"),
+    }
+    assert!(why.time > 0.0 && why.time < 2.0);
+    assert!(k.measures.is_none() && k.samples.is_none());
+    // the same motion without limits: the first sample beyond the range is at that time
+    let free = compare(
+        &interpret(&without_limits(&welder_text())),
+        &joint_motion(a, b, 2.0),
+        &options,
+    );
+    let s = free.configurations[k.index].samples.as_ref().unwrap();
+    let first = (0..s.len()).find(|&j| s.q[6 * j + 3] < lo).unwrap();
+    assert_eq!(why.time, free.time(first));
+    let table = report::table(&c);
+    assert!(
+        table.contains(&format!(
+            "back_lower_flip  infeasible at t = {} s: q4 = ",
+            report::Sig(why.time)
+        )),
+        "{table}"
+    );
+    let json: serde_json::Value = serde_json::from_str(&report::json(&c)).unwrap();
+    let j = &json["configurations"][k.index];
+    assert_eq!(j["feasible"], false);
+    assert!(j["reason"].as_str().unwrap().contains("leaves its range"));
+    assert!(j["total_work"].is_null() && j["work"].is_null());
+    assert!(close(&j["infeasible_at"], why.time));
+}
+
+#[test]
+fn out_of_reach_for_all_is_none_feasible() {
+    // the tour, with the torch pulled 1 m further out along x
+    let duration = 2.0;
+    let m = FnMotion::new(duration, move |t| {
+        let mut p = welder::forward_kinematics(&law(TOUR.0, TOUR.1, duration, t));
+        p.position[0] = p.position[0] + quintic(t, duration) * 1.0;
+        p
+    });
+    let c = compare(&welder::Model, &m, &Options::default());
+    assert_eq!(c.selection, Selection::NoneFeasible);
+    let t0 = c.configurations[0].infeasible.as_ref().unwrap().time;
+    assert!(t0 > 0.0 && t0 < duration);
+    for k in &c.configurations {
+        let why = k.infeasible.as_ref().unwrap();
+        // the reach is the pose's: every configuration leaves it at the same sample
+        assert_eq!(why.time, t0);
+        assert!(
+            matches!(
+                why.reason,
+                Reason::Ik(IkError::OutOfReach {
+                    boundary: Boundary::Elbow,
+                    by
+                }) if by > 0.0 && by < 0.01
+            ),
+            "{:?}",
+            why.reason
+        );
+    }
+    let table = report::table(&c);
+    assert!(table.contains("Selected: none — no configuration can carry the motion out"));
+    assert!(table.contains("out of reach at the elbow by"));
+    assert!(!table.contains("NaN"));
+    let json: serde_json::Value = serde_json::from_str(&report::json(&c)).unwrap();
+    assert!(json["selected"].is_null());
+}
+
+fn limited(extra: &str) -> Interpreted {
+    interpret(&format!(
+        "{}\n[limits]\n{extra}\n",
+        without_limits(&welder_text())
+    ))
+}
+
+#[test]
+fn joint_ranges_rate_limits_and_drive_bounds_make_configurations_infeasible() {
+    let free = compare(
+        &interpret(&without_limits(&welder_text())),
+        &tour(),
+        &Options {
+            keep_samples: true,
+            ..Options::default()
+        },
+    );
+    // (limits, its bound, the quantity it bounds at sample j, what the reason names)
+    type Pick = fn(&kidym::runtime::compare::Samples, usize) -> f64;
+    let cases: [(&str, f64, Pick, &str); 3] = [
+        (
+            "q2 = { range = [-2.7, 2.7] }",
+            2.7,
+            |s, j| s.q[6 * j + 1].abs(),
+            "q2 = ",
+        ),
+        (
+            "q6 = { rate = 0.9 }",
+            0.9,
+            |s, j| s.qd[6 * j + 5].abs(),
+            "the rate of q6",
+        ),
+        (
+            "M2 = { bound = 60 }",
+            60.0,
+            |s, j| s.drive[6 * j + 1].abs(),
+            "M2 = ",
+        ),
+    ];
+    for (limits, bound, pick, says) in cases {
+        let c = compare(&limited(limits), &tour(), &Options::default());
+        let mut infeasible = 0;
+        for (k, f) in c.configurations.iter().zip(&free.configurations) {
+            let s = f.samples.as_ref().unwrap();
+            let first = (0..s.len()).find(|&j| pick(s, j) > bound);
+            match (first, &k.infeasible) {
+                (None, None) => {}
+                (Some(j), Some(why)) => {
+                    infeasible += 1;
+                    assert_eq!(why.time, free.time(j), "{limits}: {}", k.name);
+                    assert!(why.time > 0.0, "{limits}: {}", k.name);
+                    let text = why.reason.to_string();
+                    assert!(text.starts_with(says), "{limits}: {text}");
+                    let right_kind = match &why.reason {
+                        Reason::Range { coordinate, .. } => coordinate == "q2",
+                        Reason::Rate { coordinate, .. } => coordinate == "q6",
+                        Reason::Drive { drive, .. } => drive == "M2",
+                        _ => false,
+                    };
+                    assert!(right_kind, "{limits}: {:?}", why.reason);
+                }
+                (first, why) => panic!("{limits}, {}: {first:?} vs {why:?}", k.name),
+            }
+        }
+        eprintln!("{limits}: {infeasible} of 8 infeasible");
+        assert!(infeasible > 0 && infeasible < 8, "{limits}: {infeasible}");
+    }
+}
