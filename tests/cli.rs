@@ -284,3 +284,105 @@ fn ik_takes_the_three_tool_points() {
         "{err}"
     );
 }
+
+#[path = "../examples/welder_spiral.rs"]
+#[allow(dead_code)]
+mod welder_spiral;
+
+#[test]
+fn run_prints_the_same_table_as_the_generated_code() {
+    let o = kidym(&["run", "models/welder.toml", "--motion", "spiral"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let cli = stdout(&o);
+    assert_eq!(
+        cli,
+        welder_spiral::table(),
+        "the CLI (interpreter) and the example (macro) print the same table"
+    );
+    assert!(
+        cli.contains("work, J") && cli.contains("Selected:"),
+        "{cli}"
+    );
+}
+
+#[test]
+fn run_writes_json_and_csv_and_rejects_bad_requests() {
+    let dir = std::env::temp_dir().join(format!("kidym-run-{}", std::process::id()));
+    let o = kidym(&[
+        "run",
+        "models/welder.toml",
+        "--motion",
+        "spiral",
+        "--samples",
+        "201",
+        "--json",
+        "--csv",
+        dir.to_str().unwrap(),
+        "--configurations",
+        "upper,lower",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    let configs = doc["configurations"].as_array().unwrap();
+    assert_eq!(configs.len(), 2);
+    for c in configs {
+        for key in [
+            "name",
+            "feasible",
+            "reason",
+            "work",
+            "total_work",
+            "energy_drawn",
+            "energy_absolute",
+            "peak_drive",
+            "peak_rate",
+            "kinetic_start",
+            "kinetic_end",
+            "potential_start",
+            "potential_end",
+            "dissipated",
+        ] {
+            assert!(c.get(key).is_some(), "{key} missing in {c}");
+        }
+    }
+    assert!(doc.get("criterion").is_some() && doc.get("selected").is_some());
+    let upper = std::fs::read_to_string(dir.join("upper.csv")).unwrap();
+    assert!(upper.starts_with("t,q1,"), "{}", &upper[..60]);
+    assert_eq!(upper.lines().count(), 202);
+    // unknown motion, configuration, criterion
+    for (args, want) in [
+        (vec!["--motion", "zigzag"], "has no motion `zigzag`"),
+        (
+            vec!["--motion", "spiral", "--configurations", "sideways"],
+            "has no configuration `sideways`",
+        ),
+        (
+            vec!["--motion", "spiral", "--criterion", "cheapest"],
+            "unknown criterion",
+        ),
+    ] {
+        let mut a = vec!["run", "models/welder.toml"];
+        a.extend(args);
+        let o = kidym(&a);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(stderr(&o).contains(want), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn run_exits_non_zero_when_no_configuration_is_feasible() {
+    // the spiral moved 1 m away: out of reach for every configuration
+    let text = std::fs::read_to_string("models/welder.toml")
+        .unwrap()
+        .replace("xD = 0.6 ", "xD = 1.6 ");
+    assert!(text.contains("xD = 1.6"));
+    let path = temp_csv("far_welder.toml", &text);
+    let o = kidym(&["run", path.to_str().unwrap(), "--motion", "spiral"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("no configuration can carry out motion `spiral`"),
+        "{err}"
+    );
+    assert!(stdout(&o).contains("out of reach"), "{}", stdout(&o));
+}

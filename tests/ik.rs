@@ -649,13 +649,10 @@ fn no_nan_for_any_pose() {
             ],
             orientation: [0; 4].map(|_| rng.range(-1.0, 1.0) * scale),
         };
-        for s in puma560::ik_all(&pose, &[[0.0; 6]; 8])
-            .iter()
-            .chain(welder::ik_all(&pose, &[[0.0; 6]; 8]).iter())
-        {
-            if let Ok(q) = s {
-                assert!(q.iter().all(|x| x.is_finite()), "{pose:?}: {q:?}");
-            }
+        let all = puma560::ik_all(&pose, &[[0.0; 6]; 8]);
+        let more = welder::ik_all(&pose, &[[0.0; 6]; 8]);
+        for q in all.iter().chain(more.iter()).flatten() {
+            assert!(q.iter().all(|x| x.is_finite()), "{pose:?}: {q:?}");
         }
         let pts = [
             [0; 3].map(|_| rng.range(-1.0, 1.0)),

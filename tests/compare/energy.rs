@@ -202,8 +202,15 @@ fn the_spiral_of_the_model_file_balances_and_converges() {
 
 #[test]
 fn wrist_twins_tie_they_are_the_same_arm_dynamically() {
-    // the centres of mass of the wrist, gripper and torch lie on their x axes: flipping the
-    // wrist (q4 + π, −q5, q6 + π) moves no mass, so every measure of the twins is equal
+    // With the centres of mass of the wrist, gripper and torch on their x axes (and their
+    // inertias diagonal) flipping the wrist (q4 + π, −q5, q6 + π) moves no mass, so every
+    // measure of the twins is equal. (The shipped welder has them off the axes.)
+    let text = welder_text()
+        .replacen("center = [0.02, 0.004, -0.006]", "center = [0.02, 0, 0]", 1)
+        .replacen("center = [0.01, 0.003, 0.002]", "center = [0.01, 0, 0]", 1)
+        .replacen("center = [0.15, 0, 0.02]", "center = [0.15, 0, 0]", 1);
+    assert_eq!(text.matches("center = [0.02, 0, 0]").count(), 1);
+    let symmetric = interpret(&text);
     let options = Options {
         configurations: Some(vec![0, 2]),
         ..Options::default()
@@ -214,7 +221,7 @@ fn wrist_twins_tie_they_are_the_same_arm_dynamically() {
         Criterion::PeakDrive,
     ] {
         let c = compare(
-            &welder::Model,
+            &symmetric,
             &tour(),
             &Options {
                 criterion,
@@ -239,7 +246,7 @@ fn total_work_and_energy_drawn_disagree_where_one_configuration_regenerates() {
     // rise must be paid for. So the paper's criterion picks B, energy drawn picks A.
     let text = without_limits(&welder_text())
         .replacen(
-            "mass = 0.34\ncenter = [0.02, 0, 0]",
+            "mass = 0.34\ncenter = [0.02, 0.004, -0.006]",
             "mass = 5.0\ncenter = [0.05, 0, 0.1]",
             1,
         )

@@ -73,7 +73,13 @@ fn a_path_through_the_wrist_singularity_stays_continuous_in_the_twin_branch() {
 fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
     // With a spherical wrist the reach margins (shoulder, elbow, wrist) depend on the pose
     // alone, so they are the same for every configuration; what one configuration alone can
-    // leave is its joint ranges. Here only back_lower_flip's q4 passes −190°.
+    // leave is its joint ranges. Here, with q4 limited to ±190°, only back_lower_flip's q4
+    // passes −190°.
+    let limited = interpret(&welder_text().replacen(
+        r#"q4 = { range = ["deg(-270)", "deg(270)"] }"#,
+        r#"q4 = { range = ["deg(-190)", "deg(190)"] }"#,
+        1,
+    ));
     let (a, b) = (
         [0.4, -0.6, 1.2, 2.6, 0.9, -0.5],
         [0.6, -0.5, 1.0, 2.8, 1.1, 0.4],
@@ -82,7 +88,7 @@ fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
         keep_samples: true,
         ..Options::default()
     };
-    let c = compare(&welder::Model, &joint_motion(a, b, 2.0), &options);
+    let c = compare(&limited, &joint_motion(a, b, 2.0), &options);
     let bad: Vec<&str> = c
         .configurations
         .iter()
@@ -92,7 +98,8 @@ fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
     assert_eq!(bad, ["back_lower_flip"], "{}", report::table(&c));
     let k = &c.configurations[position(&c, "back_lower_flip")];
     let why = k.infeasible.as_ref().unwrap();
-    let (lo, _) = welder::Model.range(3).unwrap();
+    let (lo, _) = limited.range(3).unwrap();
+    assert!((lo + 190f64.to_radians()).abs() < 1e-12);
     match &why.reason {
         Reason::Range {
             coordinate, value, ..

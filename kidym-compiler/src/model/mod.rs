@@ -74,7 +74,7 @@ pub struct Motion {
 #[derive(Clone, Debug, PartialEq)]
 pub enum MotionLaw {
     /// The positions of the three `[ik] points`, in their order, as expressions of `t`.
-    Points([[Expr; 3]; 3]),
+    Points(Box<[[Expr; 3]; 3]>),
     /// The tool frame as elementary transforms whose amounts are expressions of `t`.
     Pose(Vec<MotionStep>),
 }

@@ -83,7 +83,7 @@ impl Ctx<'_> {
             self.helpers.push((n.clone(), e));
         }
         let law = match (&m.points, &m.pose) {
-            (Some(points), None) => MotionLaw::Points(self.point_laws(points, model)?),
+            (Some(points), None) => MotionLaw::Points(Box::new(self.point_laws(points, model)?)),
             (None, Some(pose)) => MotionLaw::Pose(self.pose_law(pose)?),
             _ => {
                 self.error(

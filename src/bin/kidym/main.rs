@@ -3,6 +3,7 @@
 
 mod check;
 mod ik;
+mod run;
 mod states;
 
 use clap::{Parser, Subcommand};
@@ -50,6 +51,31 @@ enum Command {
         #[arg(long)]
         poses: PathBuf,
     },
+    /// Carry a motion out in every configuration side by side: joint laws, drive values,
+    /// their work and energies, feasibility, and the configuration to choose.
+    Run {
+        /// The model file (.toml), with [ik] and [[motion]].
+        model: PathBuf,
+        /// The motion (`[[motion]] name`).
+        #[arg(long)]
+        motion: String,
+        /// Samples over the motion (odd; Simpson's rule).
+        #[arg(long, default_value_t = 1001)]
+        samples: usize,
+        /// The selection criterion: total-work (the paper's), energy-drawn,
+        /// energy-absolute, electrical, peak-drive.
+        #[arg(long, default_value = "total-work")]
+        criterion: String,
+        /// Print one JSON document instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Write one CSV per configuration (t, q, q̇, q̈, drives, power, cumulative work).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Only these configurations (comma-separated names).
+        #[arg(long, value_delimiter = ',')]
+        configurations: Option<Vec<String>>,
+    },
     /// Inverse dynamics: the drive values for each state of a CSV file.
     Dynamics {
         /// The model file (.toml).
@@ -76,6 +102,23 @@ fn main() -> ExitCode {
         } => states::fk(&model, &states, body.as_deref()),
         Command::Dynamics { model, states } => states::dynamics(&model, &states),
         Command::Ik { model, poses } => ik::ik(&model, &poses),
+        Command::Run {
+            model,
+            motion,
+            samples,
+            criterion,
+            json,
+            csv,
+            configurations,
+        } => run::run(&run::Run {
+            model: &model,
+            motion: &motion,
+            samples,
+            criterion: &criterion,
+            json,
+            csv: csv.as_deref(),
+            configurations: configurations.as_deref(),
+        }),
     };
     match result {
         Ok(text) => {

@@ -1,0 +1,119 @@
+//! `kidym run`: every configuration of a model side by side along one of its motions.
+
+use crate::{Failure, load};
+use kidym::compiler::eval::Interpreted;
+use kidym::runtime::ArmModel as _;
+use kidym::runtime::compare::{Criterion, Options, Selection, compare};
+use kidym::runtime::report;
+use std::io::IsTerminal as _;
+use std::path::Path;
+
+/// What `kidym run` was asked.
+pub struct Run<'a> {
+    /// The model file.
+    pub model: &'a Path,
+    /// The motion's name.
+    pub motion: &'a str,
+    /// Samples over the motion.
+    pub samples: usize,
+    /// The selection criterion's name.
+    pub criterion: &'a str,
+    /// Print JSON instead of the table.
+    pub json: bool,
+    /// Write one CSV per configuration here.
+    pub csv: Option<&'a Path>,
+    /// Only these configurations (names).
+    pub configurations: Option<&'a [String]>,
+}
+
+/// Runs the comparison; `Err` also when no configuration is feasible (after printing).
+pub fn run(r: &Run<'_>) -> Result<String, Failure> {
+    let c = load(r.model)?;
+    let model_name = c.model.name.clone();
+    let motions: Vec<String> = c.model.motions.iter().map(|m| m.name.clone()).collect();
+    if c.model.ik.is_none() {
+        return Err(Failure(format!(
+            "error: model `{model_name}` has no [ik] section\n  = help: `kidym run` carries a motion out in every IK configuration: add [ik] and [[motion]]"
+        )));
+    }
+    let interp = Interpreted::new(c);
+    let Some(motion) = interp.motion(r.motion) else {
+        let help = if motions.is_empty() {
+            "the model has no [[motion]]; add one (docs/model-format.md)".to_string()
+        } else {
+            format!("the motions are: {}", motions.join(", "))
+        };
+        return Err(Failure(format!(
+            "error: model `{model_name}` has no motion `{}`\n  = help: {help}",
+            r.motion
+        )));
+    };
+    let criterion: Criterion = r
+        .criterion
+        .parse()
+        .map_err(|e| Failure(format!("error: `{}`: {e}", r.criterion)))?;
+    let configurations = match r.configurations {
+        None => None,
+        Some(names) => {
+            let all: Vec<String> = (0..interp.configuration_count())
+                .map(|i| interp.configuration_name(i).to_string())
+                .collect();
+            let mut idx = Vec::new();
+            for n in names {
+                match all.iter().position(|a| a == n) {
+                    Some(i) => idx.push(i),
+                    None => {
+                        return Err(Failure(format!(
+                            "error: model `{model_name}` has no configuration `{n}`\n  = help: the configurations are: {}",
+                            all.join(", ")
+                        )));
+                    }
+                }
+            }
+            Some(idx)
+        }
+    };
+    let options = Options {
+        samples: r.samples,
+        criterion,
+        configurations,
+        keep_samples: r.csv.is_some(),
+        label: Some(r.motion.to_string()),
+        ..Options::default()
+    };
+    if std::io::stderr().is_terminal() {
+        eprintln!(
+            "kidym: {} configurations × {} samples of `{}` …",
+            options
+                .configurations
+                .as_ref()
+                .map_or(interp.configuration_count(), Vec::len),
+            options.samples(),
+            r.motion
+        );
+    }
+    let result = compare(&interp, &motion, &options);
+    if let Some(dir) = r.csv {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| Failure(format!("error: cannot create `{}`: {e}", dir.display())))?;
+        report::write_csv(&result, dir).map_err(|e| {
+            Failure(format!(
+                "error: cannot write the CSV files into `{}`: {e}",
+                dir.display()
+            ))
+        })?;
+    }
+    let text = if r.json {
+        report::json(&result)
+    } else {
+        report::table(&result)
+    };
+    if result.selection == Selection::NoneFeasible {
+        print!("{text}");
+        return Err(Failure(format!(
+            "error: no configuration can carry out motion `{}`: every one is infeasible (reasons above)",
+            r.motion
+        )));
+    }
+    Ok(text)
+}
