@@ -163,7 +163,7 @@ impl core::str::FromStr for Criterion {
 
 /// How to compare.
 #[cfg(feature = "std")]
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Options {
     /// The number of samples over `[0, T]`, ends included: `t_k = k T / (N − 1)`. Composite
     /// Simpson needs an even number of intervals, so an even number is rounded up to the next
@@ -183,6 +183,9 @@ pub struct Options {
     pub tie_tolerance: f64,
     /// The motion's name, for the reports (`None`: unnamed).
     pub label: Option<std::string::String>,
+    /// Called with (samples done, samples in all) every hundredth of the way, for a
+    /// progress display (`None`: no calls).
+    pub progress: Option<fn(usize, usize)>,
 }
 
 #[cfg(feature = "std")]
@@ -195,6 +198,7 @@ impl Default for Options {
             keep_samples: false,
             tie_tolerance: 1e-9,
             label: None,
+            progress: None,
         }
     }
 }

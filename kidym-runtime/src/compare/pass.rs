@@ -152,7 +152,13 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         residual: f64::INFINITY,
     };
     let mut out: Vec<Solution> = std::vec![Err(placeholder); count];
+    let every = (n / 100).max(1);
     for k in 0..n {
+        if let Some(report) = options.progress
+            && k % every == 0
+        {
+            report(k, n);
+        }
         if tracks.iter().all(|tr| tr.failed.is_some()) {
             break;
         }

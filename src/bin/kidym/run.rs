@@ -73,26 +73,20 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
             Some(idx)
         }
     };
+    let terminal = std::io::stderr().is_terminal();
     let options = Options {
         samples: r.samples,
         criterion,
         configurations,
         keep_samples: r.csv.is_some(),
         label: Some(r.motion.to_string()),
+        progress: terminal.then_some(progress as fn(usize, usize)),
         ..Options::default()
     };
-    if std::io::stderr().is_terminal() {
-        eprintln!(
-            "kidym: {} configurations × {} samples of `{}` …",
-            options
-                .configurations
-                .as_ref()
-                .map_or(interp.configuration_count(), Vec::len),
-            options.samples(),
-            r.motion
-        );
-    }
     let result = compare(&interp, &motion, &options);
+    if terminal {
+        eprint!("\r{:50}\r", "");
+    }
     if let Some(dir) = r.csv {
         std::fs::create_dir_all(dir)
             .map_err(|e| Failure(format!("error: cannot create `{}`: {e}", dir.display())))?;
