@@ -111,3 +111,11 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
     }
     Ok(text)
 }
+
+/// Progress on standard error (a terminal): the share of samples done.
+fn progress(done: usize, all: usize) {
+    eprint!(
+        "\rkidym run: {:3} % of {all} samples",
+        100 * done / all.max(1)
+    );
+}
