@@ -21,27 +21,11 @@
 
 use super::derive::{Signs, solve};
 use super::geometry::Arm;
+use super::vec3::{cross, dot, scale, sub};
 use crate::eval;
 use crate::mech::spatial::{self, Iso};
 use crate::model::{Elbow, Shoulder};
 use crate::sym::Graph;
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    a.map(|x| x * s)
-}
 
 /// Frames of the six joints (after each joint) at the angles `theta` (chain order).
 pub fn joint_frames(arm: &Arm, theta: &[f64; 6]) -> [Iso; 6] {

@@ -14,7 +14,8 @@
 
 use super::geometry::Arm;
 use super::subproblems::{Angle, TINY, circle_plane, circle_plane_with, circle_point};
-use crate::mech::spatial::{self, CM3, M3, V3};
+use super::vec3::{dot as cdot, mat_vec as cmv, perpendicular, transpose};
+use crate::mech::spatial::{self, M3, V3};
 use crate::sym::{ExprId, Func, Graph};
 
 /// Where the wrist counts as singular: `sin²` of the angle between axes 4 and 6.
@@ -47,18 +48,6 @@ pub struct Solution {
     /// Shoulder excess (m), elbow excess (m), wrist excess (cosine), shoulder spread,
     /// elbow spread, wrist spread (sin of the angle between axes 4 and 6).
     pub status: [ExprId; 6],
-}
-
-fn transpose(c: &CM3) -> CM3 {
-    [0, 1, 2].map(|i| [0, 1, 2].map(|j| c[j][i]))
-}
-
-fn cmv(c: &CM3, v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| (0..3).map(|k| c[i][k] * v[k]).sum())
-}
-
-fn cdot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    (0..3).map(|i| a[i] * b[i]).sum()
 }
 
 /// The rotation of joint `i` at the angle `a`, in the frame before it.
@@ -236,19 +225,6 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
             wrist_spread,
         ],
     }
-}
-
-/// A unit vector perpendicular to the unit vector `u`.
-fn perpendicular(u: [f64; 3]) -> [f64; 3] {
-    let e = if u[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let d = cdot(e, u);
-    let v = [e[0] - d * u[0], e[1] - d * u[1], e[2] - d * u[2]];
-    let n = cdot(v, v).sqrt();
-    v.map(|x| x / n)
 }
 
 /// The rotation matrix of a quaternion `[w, x, y, z]` (normalised on the way).

@@ -5,6 +5,7 @@
 //! frame sequence, offsets and axis directions. Everything is checked at the zero pose; the
 //! conditions then hold at every pose (each is kept by the joints' own rotations).
 
+use super::vec3::{cross, dot, norm, sub};
 use crate::mech::spatial::Iso;
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, IkSpec, JointKind, Model};
@@ -45,26 +46,6 @@ pub fn zero_pose_axes(tree: &JointTree) -> Vec<([f64; 3], [f64; 3])> {
         frames.push(f);
     }
     out
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
 }
 
 /// Distance between two lines (point, unit direction).

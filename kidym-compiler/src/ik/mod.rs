@@ -16,6 +16,7 @@ pub mod derive;
 pub mod geometry;
 pub mod points;
 pub mod subproblems;
+pub mod vec3;
 
 use crate::compile::{ArgGroup, Function, Shape};
 use crate::mech::spatial::V3;
