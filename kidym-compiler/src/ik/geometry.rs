@@ -204,6 +204,16 @@ impl Arm {
             }
         }
         let w = nearest_point(&axes[3..6]);
+        // Pairwise crossings are not enough (three coplanar axes cross pairwise in three
+        // points): the wrist point must lie on every one of the three axes.
+        let mut off_point = None;
+        for (a, &(o, u)) in axes.iter().enumerate().take(6).skip(3) {
+            let d = norm(cross(sub(w, o), u));
+            if d > miss {
+                miss = d;
+                off_point = Some(a + 1);
+            }
+        }
         let lengths = tree
             .nodes
             .iter()
@@ -212,12 +222,10 @@ impl Arm {
             .max(1.0);
         if miss > spec.tolerance.max(1e-12 * lengths) {
             return fail(
-                format!(
-                    "{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)",
-                    pair(worst.0 - 1, worst.1 - 1),
-                    miss,
-                    spec.tolerance
-                ),
+                match off_point {
+                    None => format!("{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)", pair(worst.0 - 1, worst.1 - 1), miss, spec.tolerance),
+                    Some(a) => format!("axes 4, 5 and 6 cross pairwise but not in one point: the point nearest to all three is {:.3e} m from axis {a} at the zero pose (tolerance {:.1e} m)", miss, spec.tolerance),
+                },
                 &format!(
                     "the three wrist axes must meet in one point (Pieper's condition); if they miss by a little, give [ik] tolerance = {} (m) or more: the ideal wrist is then solved in closed form and refined by Newton's method",
                     round_up(miss)
