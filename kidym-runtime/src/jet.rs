@@ -387,4 +387,16 @@ impl Scalar for Jet {
         // x(t(τ)): x' = x_t t', x'' = x_tt t'² + x_t t''
         Jet::new(x.v, x.d1 * t.d1, x.d2 * t.d1 * t.d1 + x.d1 * t.d2)
     }
+    #[inline]
+    fn root_of_square(self) -> Self {
+        if self.v > 1e-20 {
+            return self.sqrt();
+        }
+        // x = |w|² ≈ |ẇ|² t² next to a zero of w: √x ≈ |ẇ| |t|
+        Jet::new(
+            <f64 as Scalar>::sqrt(self.v.max(0.0)),
+            <f64 as Scalar>::sqrt(0.5 * self.d2.max(0.0)),
+            0.0,
+        )
+    }
 }

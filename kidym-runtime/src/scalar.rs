@@ -64,6 +64,14 @@ pub trait Scalar:
     fn sign(self) -> Self;
     /// `self` raised to a real power.
     fn powf(self, e: Self) -> Self;
+    /// `√x` of a squared length `x = |w|²` (dimensionless, such as a squared sine), which
+    /// may touch zero. For `f64` it is `sqrt`. On jets at `x ≈ 0` (below 1e-20), where
+    /// `sqrt`'s derivative is infinite, the rate is the one-sided limit `√(ẍ/2)` = |ẇ| and
+    /// the acceleration 0, so that a path through (or staying on) the zero keeps finite
+    /// rates.
+    fn root_of_square(self) -> Self {
+        self.sqrt()
+    }
     /// The magnitudes of the first and second time derivatives the number carries
     /// (`[0, 0]` for `f64`), infinite where one is not finite: how callers notice rates
     /// blowing up.

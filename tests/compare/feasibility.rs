@@ -238,3 +238,77 @@ fn joint_ranges_rate_limits_and_drive_bounds_make_configurations_infeasible() {
         assert!(infeasible > 0 && infeasible < 8, "{limits}: {infeasible}");
     }
 }
+
+#[test]
+fn a_sample_exactly_on_the_wrist_singularity_and_a_straight_wrist_stay_feasible() {
+    // q5 = 0.3 − 0.6 s: with 1001 samples the middle one (s = ½) lies exactly on q5 = 0;
+    // and a motion that keeps the wrist straight (q5 ≡ 0) the whole time. On the
+    // singularity q4 and q6 turn about one line: only q4 + q6 (value and rate) is the law's.
+    for (a, b) in [
+        (
+            [0.2, -0.6, 1.0, 0.4, 0.3, -0.2],
+            [0.3, -0.5, 1.1, 0.4, -0.3, -0.2],
+        ),
+        (
+            [0.2, -0.6, 1.0, 0.4, 0.0, -0.2],
+            [0.5, -0.4, 0.8, 0.4, 0.0, 0.3],
+        ),
+    ] {
+        let duration = 2.0;
+        let options = Options {
+            keep_samples: true,
+            ..Options::default()
+        };
+        let c = compare(&welder::Model, &joint_motion(a, b, duration), &options);
+        let same = |s: &[f64]| {
+            (0..6).all(|i| {
+                if i == 3 || i == 5 {
+                    true
+                } else {
+                    (s[i] - a[i]).abs() < 1e-9
+                }
+            }) && (s[3] + s[5] - a[3] - a[5]).abs() < 1e-9
+        };
+        let start = c
+            .configurations
+            .iter()
+            .find(|k| k.samples.as_ref().is_some_and(|s| same(&s.q[..6])))
+            .unwrap_or_else(|| {
+                panic!(
+                    "the law's configuration is feasible:\n{}",
+                    report::table(&c)
+                )
+            });
+        let s = start.samples.as_ref().unwrap();
+        let mut worst = [0.0_f64; 2];
+        for j in 0..s.len() {
+            let q = law(a, b, duration, Jet::variable(c.time(j)));
+            let singular = q[4].v.abs() < 1e-12;
+            for i in 0..6 {
+                let (got, want) = if singular && (i == 3 || i == 5) {
+                    (
+                        (
+                            s.q[6 * j + 3] + s.q[6 * j + 5],
+                            s.qd[6 * j + 3] + s.qd[6 * j + 5],
+                        ),
+                        (q[3].v + q[5].v, q[3].d1 + q[5].d1),
+                    )
+                } else {
+                    ((s.q[6 * j + i], s.qd[6 * j + i]), (q[i].v, q[i].d1))
+                };
+                let dv = (got.0 - want.0 + std::f64::consts::PI)
+                    .rem_euclid(2.0 * std::f64::consts::PI)
+                    - std::f64::consts::PI;
+                worst[0] = worst[0].max(dv.abs());
+                worst[1] = worst[1].max((got.1 - want.1).abs());
+            }
+        }
+        assert!(
+            worst[0] < 1e-9 && worst[1] < 1e-6,
+            "{worst:?}\n{}",
+            report::table(&c)
+        );
+        let k = &c.configurations[start.index];
+        assert!(k.crossings.len() <= 1, "{} crossings", k.crossings.len());
+    }
+}

@@ -159,7 +159,7 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
         let a4v = spatial::vconst(g, a4);
         let x = spatial::cross(g, a4v, m_u6);
         let x2 = spatial::dot(g, x, x);
-        g.sqrt(x2)
+        g.call(Func::RootOfSquare, x2)
     });
     let wrist = circle_plane_with(g, h5, u5, p5, d5, f64::from(signs.wrist), spread);
     let t5 = wrist.angle;

@@ -223,8 +223,16 @@ impl Arm {
         if miss > spec.tolerance.max(1e-12 * lengths) {
             return fail(
                 match off_point {
-                    None => format!("{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)", pair(worst.0 - 1, worst.1 - 1), miss, spec.tolerance),
-                    Some(a) => format!("axes 4, 5 and 6 cross pairwise but not in one point: the point nearest to all three is {:.3e} m from axis {a} at the zero pose (tolerance {:.1e} m)", miss, spec.tolerance),
+                    None => format!(
+                        "{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)",
+                        pair(worst.0 - 1, worst.1 - 1),
+                        miss,
+                        spec.tolerance
+                    ),
+                    Some(a) => format!(
+                        "axes 4, 5 and 6 cross pairwise but not in one point: the point nearest to all three is {:.3e} m from axis {a} at the zero pose (tolerance {:.1e} m)",
+                        miss, spec.tolerance
+                    ),
                 },
                 &format!(
                     "the three wrist axes must meet in one point (Pieper's condition); if they miss by a little, give [ik] tolerance = {} (m) or more: the ideal wrist is then solved in closed form and refined by Newton's method",

@@ -44,7 +44,7 @@ impl OpCount {
                 Op::Call(f) => match f {
                     Func::Sin | Func::Cos | Func::Tan => c.trig += 1,
                     Func::Asin | Func::Acos | Func::Atan => c.inverse_trig += 1,
-                    Func::Sqrt => c.sqrt += 1,
+                    Func::Sqrt | Func::RootOfSquare => c.sqrt += 1,
                     Func::Exp | Func::Ln | Func::Abs | Func::Sign => c.other += 1,
                 },
             }

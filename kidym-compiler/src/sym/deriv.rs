@@ -130,7 +130,7 @@ impl Graph {
                         let r = self.add(one, a2);
                         self.div(one, r)
                     }
-                    Func::Sqrt => {
+                    Func::Sqrt | Func::RootOfSquare => {
                         let two = self.scale(2.0, n);
                         let one = self.one();
                         self.div(one, two)

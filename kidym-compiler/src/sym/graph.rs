@@ -28,6 +28,8 @@ pub enum Func {
     Atan,
     /// Square root.
     Sqrt,
+    /// Square root of a squared length, which may touch zero (one-sided rates there).
+    RootOfSquare,
     /// Exponential.
     Exp,
     /// Natural logarithm.
@@ -49,6 +51,7 @@ impl Func {
             Func::Acos => "acos",
             Func::Atan => "atan",
             Func::Sqrt => "sqrt",
+            Func::RootOfSquare => "root_of_square",
             Func::Exp => "exp",
             Func::Ln => "ln",
             Func::Abs => "abs",
@@ -67,6 +70,7 @@ impl Func {
             Func::Acos => x.acos(),
             Func::Atan => x.atan(),
             Func::Sqrt => x.sqrt(),
+            Func::RootOfSquare => x.root_of_square(),
             Func::Exp => x.exp(),
             Func::Ln => x.ln(),
             Func::Abs => x.abs(),

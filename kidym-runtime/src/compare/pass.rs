@@ -272,8 +272,28 @@ impl Track {
         let near = |s: &Solution| s.ok().and_then(|s| ik::nearest(&self.prev, [s]));
         let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
         match (near(&own), twin, own) {
-            (Some(a), Some((b, tb)), _) if distance(&b, &self.prev) < distance(&a, &self.prev) => {
-                Ok((b, tb))
+            (Some(a), Some((b, tb)), _) => {
+                let (da, db) = (distance(&a, &self.prev), distance(&b, &self.prev));
+                if (a[4].v - b[4].v).abs() < 1e-9 {
+                    // Exactly on the wrist singularity both branches have the middle wrist
+                    // angle of the alignment; its rate there is one-sided, +ψ̇ in one branch
+                    // and −ψ̇ in the other. The path goes on in the branch whose rate
+                    // continues its own (the values of the free wrist angles are this
+                    // branch's, kept by its hint).
+                    let r = self.prev_rate[4];
+                    if (b[4].d1 - a[4].d1).abs() > 1e-9 && (b[4].d1 - r).abs() < (a[4].d1 - r).abs()
+                    {
+                        let mut q = a;
+                        q[4] = Jet::new(a[4].v, b[4].d1, b[4].d2);
+                        return Ok((q, tb));
+                    }
+                    return Ok((a, self.branch));
+                }
+                if db < da {
+                    Ok((b, tb))
+                } else {
+                    Ok((a, self.branch))
+                }
             }
             (Some(a), _, _) => Ok((a, self.branch)),
             // the own branch fails: the twin only if the path continues into it
