@@ -215,6 +215,7 @@ fn ik_writes_every_configuration_of_every_pose() {
         text += &format!("{},1\n", p.map(|v| format!("{v:?}")).join(","));
     }
     text += "9,9,9,1,0,0,0,1\n";
+    text += "0.5,0.1,0.3,1,1,0,0,1\n";
     let path = temp_csv("poses.csv", &text);
     let o = kidym(&[
         "ik",
@@ -227,7 +228,7 @@ fn ik_writes_every_configuration_of_every_pose() {
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("pose,config,q1,q2,q3,q4,q5,q6,status"));
     let rows: Vec<&str> = lines.collect();
-    assert_eq!(rows.len(), 3 * 8);
+    assert_eq!(rows.len(), 4 * 8);
     for row in &rows[..16] {
         let cells: Vec<&str> = row.split(',').collect();
         assert_eq!(cells[8], "ok", "{row}");
@@ -239,7 +240,13 @@ fn ik_writes_every_configuration_of_every_pose() {
             assert!((want.position[i] - got.position[i]).abs() < 1e-10);
         }
     }
-    for row in &rows[16..] {
+    for row in &rows[24..] {
+        assert!(
+            row.contains("not a unit quaternion (norm 1.414214e0)"),
+            "{row}"
+        );
+    }
+    for row in &rows[16..24] {
         assert!(row.contains("out of reach"), "{row}");
         assert!(
             row.contains(",,,,,,"),

@@ -8,7 +8,10 @@
 //!   straight-line [`sym::Program`]s and operation counts;
 //! - [`mech`]: the mechanics derived from a model — forward kinematics, velocities,
 //!   symbolic recursive Newton–Euler inverse dynamics, energies and powers;
-//! - [`ik`]: (reserved) analytic inverse kinematics per configuration;
+//! - [`ik`]: closed-form inverse kinematics, one program per configuration (shoulder,
+//!   elbow, wrist signs), from the arm's geometry found in the model; tool poses from
+//!   three tool points;
+//! - [`motion`]: the model's `[[motion]]` tool motions, as programs in time;
 //! - [`emit`]: programs → Rust tokens (what `kidym::model!` expands to);
 //! - [`eval`]: programs → numbers at run time (the interpreter behind the CLI);
 //! - [`reference`]: an independent numeric Newton–Euler over the typed model, for checks.

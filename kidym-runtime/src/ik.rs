@@ -50,6 +50,24 @@ pub enum IkError {
         /// The sine of the angle at the first point.
         sine: f64,
     },
+    /// The joint rates (or accelerations) exceed [`MAX_RATE`] away from any singular
+    /// boundary: the tool motion asks more of the arm than any manipulator does.
+    TooFast {
+        /// The largest rate magnitude found (rad/s or rad/s²).
+        rate: f64,
+    },
+    /// The pose's orientation is not a unit quaternion (its norm is `norm`): the pose is
+    /// not a rigid placement, so there is nothing to solve.
+    NotUnitQuaternion {
+        /// The quaternion's norm (NaN for a non-finite pose).
+        norm: f64,
+    },
+    /// Newton refinement converged, but onto another configuration's solution: a shoulder,
+    /// elbow or the middle wrist joint moved `by` rad from the idealised solution.
+    LeftConfiguration {
+        /// The largest move of those joints, rad.
+        by: f64,
+    },
     /// Newton refinement did not converge.
     NoConvergence {
         /// Iterations done.
@@ -93,6 +111,18 @@ impl fmt::Display for IkError {
             IkError::Collinear { sine } => {
                 write!(f, "the three points are collinear (sine {sine:.3e})")
             }
+            IkError::TooFast { rate } => write!(
+                f,
+                "too fast: joint rates {rate:.3e} away from any singularity (rad/s or rad/s²)"
+            ),
+            IkError::NotUnitQuaternion { norm } => write!(
+                f,
+                "the orientation is not a unit quaternion (norm {norm:.6e}); normalise it"
+            ),
+            IkError::LeftConfiguration { by } => write!(
+                f,
+                "Newton refinement left the configuration (an arm joint moved {by:.3e} rad)"
+            ),
             IkError::NoConvergence {
                 iterations,
                 residual,
@@ -115,6 +145,45 @@ pub const REACH_TOLERANCE: f64 = 1e-12;
 /// about a thousand rad/s²).
 pub const MAX_RATE: [f64; 2] = [1e3, 1e5];
 
+/// A spread (m, or sine units for the wrist) below this is near enough to its singular
+/// boundary for unbounded rates to be the boundary's doing; above, they are the motion's.
+pub const SINGULAR_SPREAD: f64 = 1e-6;
+
+/// How far from 1 a pose quaternion's norm may be (rounding of a normalised quaternion is
+/// ~1e-16; a pose read from text with six digits is ~1e-6).
+pub const QUATERNION_TOLERANCE: f64 = 1e-6;
+
+/// How far (rad) Newton refinement may move a shoulder, elbow or middle wrist joint from
+/// the idealised solution and still be in the same configuration. The wrist's miss moves
+/// them by about miss / arm length (~1e-2 rad for millimetres); a neighbouring
+/// configuration differs by far more except near the boundary between them.
+pub const SAME_CONFIGURATION: f64 = 0.5;
+
+/// Checks that `pose`'s orientation is a unit quaternion (within [`QUATERNION_TOLERANCE`])
+/// and its numbers finite: the closed forms read a rotation matrix off the quaternion,
+/// which is a rotation only for unit norm.
+///
+/// ```
+/// use kidym_runtime::{ik, Pose};
+/// let ok = Pose { position: [0.1, 0.2, 0.3], orientation: [1.0, 0.0, 0.0, 0.0] };
+/// assert!(ik::check_pose(&ok).is_ok());
+/// let bad = Pose { orientation: [1.0, 1.0, 0.0, 0.0], ..ok };
+/// assert!(matches!(ik::check_pose(&bad), Err(ik::IkError::NotUnitQuaternion { .. })));
+/// ```
+#[inline]
+pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
+    let q = pose.orientation.map(|x| x.value());
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    let p = pose.position.map(|x| x.value());
+    let finite = (p[0] + p[1] + p[2]).is_finite();
+    // |n² − 1| ≈ 2 |n − 1|: no square root on the good path
+    if finite && (n2 - 1.0).abs() <= 2.0 * QUATERNION_TOLERANCE {
+        return Ok(());
+    }
+    let norm = if finite { libm::sqrt(n2) } else { f64::NAN };
+    Err(IkError::NotUnitQuaternion { norm })
+}
+
 /// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
 /// elbow, wrist excess; shoulder, elbow, wrist spread). A margin above `reach_tolerance`
 /// ([`REACH_TOLERANCE`] for an exact wrist; more where Newton refinement will correct an
@@ -131,6 +200,7 @@ pub fn finish<S: Scalar>(
     for (k, b) in boundaries.iter().enumerate() {
         let by = raw[6 + k].value();
         if by > reach_tolerance || !by.is_finite() {
+            let by = if by.is_finite() { by } else { f64::INFINITY };
             return Err(IkError::OutOfReach { boundary: *b, by });
         }
     }
@@ -139,10 +209,14 @@ pub fn finish<S: Scalar>(
         let rates = raw[i].rates();
         if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
             let rate = rates[0].max(rates[1]);
-            // the boundary whose spread is smallest
+            // the boundary whose spread is smallest; unbounded rates are its doing only
+            // near it
             let k = (0..3)
                 .min_by(|&a, &b| raw[9 + a].value().total_cmp(&raw[9 + b].value()))
                 .unwrap_or(0);
+            if raw[9 + k].value() > SINGULAR_SPREAD {
+                return Err(IkError::TooFast { rate });
+            }
             return Err(IkError::Singular {
                 boundary: boundaries[k],
                 rate,
@@ -240,8 +314,10 @@ pub fn refine<S: Scalar>(
     } else {
         2
     };
+    let start = q.map(|x| x.value());
     let mut converged_at = None;
     let mut residual = f64::INFINITY;
+    let mut done = 0;
     for it in 0..max_iterations + extra {
         let e = pose_error(target, &fk(&q));
         residual = e.iter().map(|x| x.value().abs()).sum();
@@ -254,6 +330,14 @@ pub fn refine<S: Scalar>(
         if let Some(c) = converged_at
             && it >= c + extra
         {
+            // q5's sign is the wrist branch; q4 and q6 may turn far near the singularity
+            let by = [0, 1, 2, 4]
+                .map(|i| (q[i].value() - start[i]).abs())
+                .into_iter()
+                .fold(0.0, f64::max);
+            if by > SAME_CONFIGURATION {
+                return Err(IkError::LeftConfiguration { by });
+            }
             return Ok((
                 q,
                 Refinement {
@@ -268,9 +352,10 @@ pub fn refine<S: Scalar>(
         for i in 0..6 {
             q[i] = q[i] + dq[i];
         }
+        done = it as u32 + 1;
     }
     Err(IkError::NoConvergence {
-        iterations: max_iterations as u32,
+        iterations: done,
         residual,
     })
 }
@@ -398,6 +483,81 @@ mod tests {
         // a range wider than 2π: the representative nearest to the hint
         assert!((fit(1.0, Some((-10.0, 10.0)), 6.0) - (1.0 + 2.0 * PI)).abs() < 1e-15);
         assert!((unwrap_near(3.1, -3.1) - (3.1 - 2.0 * PI)).abs() < 1e-15);
+    }
+
+    /// A stand-in arm whose tool position is (q1, q2, q3) and whose orientation is fixed.
+    fn cartesian(q: &[f64; 6]) -> Pose<f64> {
+        Pose {
+            position: [q[0], q[1], q[2]],
+            orientation: [1.0, 0.0, 0.0, 0.0],
+        }
+    }
+
+    fn identity(_: &[f64; 6]) -> [[f64; 6]; 6] {
+        core::array::from_fn(|i| core::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }))
+    }
+
+    #[test]
+    fn refine_rejects_a_solution_of_another_configuration() {
+        let near = cartesian(&[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let (q, r) = refine([0.0; 6], &near, cartesian, identity, 30).unwrap();
+        assert_eq!((q[0], r.iterations), (0.1, 1));
+        let far = cartesian(&[0.0, 0.9, 0.0, 0.0, 0.0, 0.0]);
+        match refine([0.0; 6], &far, cartesian, identity, 30) {
+            Err(IkError::LeftConfiguration { by }) => assert_eq!(by, 0.9),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn refine_reports_the_iterations_it_did() {
+        let target = cartesian(&[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let singular = |_: &[f64; 6]| [[0.0; 6]; 6];
+        match refine([0.0; 6], &target, cartesian, singular, 30) {
+            Err(IkError::NoConvergence {
+                iterations,
+                residual,
+            }) => assert_eq!((iterations, residual), (0, 0.1)),
+            other => panic!("{other:?}"),
+        }
+        // a Jacobian half the true one overshoots forever: q ← 2t − q
+        let half = |q: &[f64; 6]| identity(q).map(|r| r.map(|x| 0.5 * x));
+        match refine([0.0; 6], &target, cartesian, half, 7) {
+            Err(IkError::NoConvergence { iterations, .. }) => assert_eq!(iterations, 7),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn finish_tells_too_fast_from_singular_and_unreachable() {
+        use crate::Jet;
+        let ranges = [None; 6];
+        let margins = |spread: f64| [-1.0, -1.0, -1.0, 0.5, 0.5, spread];
+        let mut raw = [Jet::cst(0.0); RAW];
+        for (k, m) in margins(0.3).iter().enumerate() {
+            raw[6 + k] = Jet::cst(*m);
+        }
+        raw[2] = Jet::new(0.1, 5e3, 0.0);
+        assert_eq!(
+            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            Err(IkError::TooFast { rate: 5e3 })
+        );
+        raw[11] = Jet::cst(1e-9);
+        assert!(matches!(
+            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            Err(IkError::Singular {
+                boundary: Boundary::Wrist,
+                ..
+            })
+        ));
+        raw[7] = Jet::cst(f64::NAN);
+        assert_eq!(
+            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            Err(IkError::OutOfReach {
+                boundary: Boundary::Elbow,
+                by: f64::INFINITY
+            })
+        );
     }
 
     #[test]

@@ -134,7 +134,8 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         }
         // Refined: the straight-line code reports what Newton did; a wrapper drops it.
         Shape::Ik { refine: true } => {
-            let finish = quote!(#runtime::ik::finish(&[#(#outs),*], &RANGES, hint, IK_REACH_TOLERANCE)
+            let finish = quote!(#runtime::ik::check_pose(pose)
+                .and_then(|()| #runtime::ik::finish(&[#(#outs),*], &RANGES, hint, IK_REACH_TOLERANCE))
                 .and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS)));
             (
                 quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
@@ -215,7 +216,8 @@ fn ik_finish(
     refine: bool,
     hint: &TokenStream,
 ) -> TokenStream {
-    let finish = quote!(#runtime::ik::finish(&[#(#raw),*], &RANGES, #hint, IK_REACH_TOLERANCE));
+    let finish = quote!(#runtime::ik::check_pose(pose)
+        .and_then(|()| #runtime::ik::finish(&[#(#raw),*], &RANGES, #hint, IK_REACH_TOLERANCE)));
     if refine {
         quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS).map(|(q, _)| q)))
     } else {

@@ -1,0 +1,99 @@
+//! Arms off the PUMA pattern: a wrist that misses Pieper's condition (Newton refinement)
+//! and an arm without shoulder offset.
+
+use super::*;
+
+#[test]
+fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
+    let c =
+        kidym::compiler::compile_file(std::path::Path::new("tests/data/puma560_near_pieper.toml"))
+            .unwrap();
+    assert!(
+        c.ik.as_ref().unwrap().refine,
+        "the wrist misses by 3 mm: refinement is on"
+    );
+    let m = Interpreted::new(c);
+    let mut rng = Rng::new(77);
+    let mut worst = 0.0_f64;
+    let mut most = 0;
+    let mut poses = 0;
+    while poses < 300 {
+        let q = random_q(&mut rng, &puma560::RANGES);
+        let qs: Vec<f64> = q.to_vec();
+        let p = m.call("forward_kinematics", &[&qs]).unwrap();
+        // generic poses: every idealised solution lies well inside its reach (next to a
+        // boundary where two branches merge, the 3 mm offset can remove a branch)
+        let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
+        if !raw
+            .chunks(12)
+            .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
+        {
+            continue;
+        }
+        poses += 1;
+        let pose = Pose {
+            position: [p[0], p[1], p[2]],
+            orientation: [p[3], p[4], p[5], p[6]],
+        };
+        for k in 0..8 {
+            let (s, report) = m
+                .ik_report(k, &pose, &[0.0; 6])
+                .unwrap()
+                .unwrap_or_else(|e| panic!("config {k} at {q:?}: {e}"));
+            let f = m.call("forward_kinematics", &[&s[..]]).unwrap();
+            let got = Pose {
+                position: [f[0], f[1], f[2]],
+                orientation: [f[3], f[4], f[5], f[6]],
+            };
+            let (dp, dr) = pose_error(&got, &pose);
+            assert!(dp < 1e-10 && dr < 1e-10, "config {k}: {dp:e} {dr:e}");
+            let report = report.expect("refined");
+            assert!(report.residual < 1e-12);
+            worst = worst.max(dp.max(dr));
+            most = most.max(report.iterations);
+        }
+    }
+    eprintln!("near-Pieper: worst {worst:.1e}, at most {most} Newton iterations");
+    // without enough tolerance the model is refused, with the size of the miss
+    let text = std::fs::read_to_string("tests/data/puma560_near_pieper.toml")
+        .unwrap()
+        .replace("tolerance = 0.01", "tolerance = 0.001");
+    let err = kidym::compiler::compile("near.toml", &text)
+        .unwrap_err()
+        .render();
+    assert!(err.contains("miss each other by 3.000e-3 m"), "{err}");
+}
+
+#[test]
+fn an_arm_without_shoulder_offset_is_solved_in_every_configuration() {
+    let c = kidym::compiler::compile_file(std::path::Path::new(
+        "tests/data/arm_without_shoulder_offset.toml",
+    ))
+    .unwrap();
+    let m = Interpreted::new(c);
+    let mut rng = Rng::new(12);
+    let mut n = 0;
+    while n < 500 {
+        let q = random_q(&mut rng, &puma560::RANGES);
+        let p = m.call("forward_kinematics", &[&q[..]]).unwrap();
+        let pose = Pose {
+            position: [p[0], p[1], p[2]],
+            orientation: [p[3], p[4], p[5], p[6]],
+        };
+        let sols = m.ik_all(&pose, &[[0.0; 6]; 8]).unwrap();
+        let mut found = false;
+        for s in &sols {
+            let s = s.unwrap();
+            let f = m.call("forward_kinematics", &[&s[..]]).unwrap();
+            let got = Pose {
+                position: [f[0], f[1], f[2]],
+                orientation: [f[3], f[4], f[5], f[6]],
+            };
+            let (dp, dr) = pose_error(&got, &pose);
+            assert!(dp < 1e-10 && dr < 1e-10, "{dp:e} {dr:e}");
+            found |= angle_distance(&s, &q) < 1e-8;
+        }
+        assert!(found);
+        n += 1;
+    }
+}
