@@ -193,10 +193,17 @@ fn parts(c: &mut Criterion) {
     let mut i = 0;
     group.bench_function("finish_x8", |b| {
         b.iter(|| {
-            let raw = black_box(&raws[i % N]);
+            let (raw, pose) = (black_box(&raws[i % N]), &poses[i % N]);
             i += 1;
-            raw.each_ref()
-                .map(|r| ik::finish(r, &puma560::RANGES, black_box(&hint), ik::REACH_TOLERANCE))
+            raw.each_ref().map(|r| {
+                ik::finish(
+                    r,
+                    pose,
+                    &puma560::RANGES,
+                    black_box(&hint),
+                    ik::REACH_TOLERANCE,
+                )
+            })
         })
     });
 

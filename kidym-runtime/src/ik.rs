@@ -189,13 +189,17 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
 /// ([`REACH_TOLERANCE`] for an exact wrist; more where Newton refinement will correct an
 /// idealised wrist) is out of reach. Angles are moved by multiples of 2π into `ranges`
 /// where they fit, as near to `hint` as possible (so a motion stays continuous), else as
-/// near to `hint` as possible.
+/// near to `hint` as possible. The `pose` the solution was computed from is checked first
+/// ([`check_pose`]): a closed form fed a non-unit quaternion gives joint values for some
+/// other pose.
 pub fn finish<S: Scalar>(
     raw: &[S; RAW],
+    pose: &Pose<S>,
     ranges: &[Option<(f64, f64)>; 6],
     hint: &[f64; 6],
     reach_tolerance: f64,
 ) -> Result<[S; 6], IkError> {
+    check_pose(pose)?;
     let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     for (k, b) in boundaries.iter().enumerate() {
         let by = raw[6 + k].value();
@@ -532,6 +536,7 @@ mod tests {
     fn finish_tells_too_fast_from_singular_and_unreachable() {
         use crate::Jet;
         let ranges = [None; 6];
+        let pose = Pose::from_array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0].map(Jet::cst));
         let margins = |spread: f64| [-1.0, -1.0, -1.0, 0.5, 0.5, spread];
         let mut raw = [Jet::cst(0.0); RAW];
         for (k, m) in margins(0.3).iter().enumerate() {
@@ -539,12 +544,12 @@ mod tests {
         }
         raw[2] = Jet::new(0.1, 5e3, 0.0);
         assert_eq!(
-            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::TooFast { rate: 5e3 })
         );
         raw[11] = Jet::cst(1e-9);
         assert!(matches!(
-            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::Singular {
                 boundary: Boundary::Wrist,
                 ..
@@ -552,7 +557,7 @@ mod tests {
         ));
         raw[7] = Jet::cst(f64::NAN);
         assert_eq!(
-            finish(&raw, &ranges, &[0.0; 6], REACH_TOLERANCE),
+            finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::OutOfReach {
                 boundary: Boundary::Elbow,
                 by: f64::INFINITY

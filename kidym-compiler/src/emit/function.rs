@@ -129,23 +129,19 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             (quote!([[S; #n]; 6]), quote!([#(#rows),*]))
         }
         Shape::Ik { refine: false } => {
-            let finish = ik_finish(runtime, &outs, false, &quote!(hint));
+            let finish = ik_finish(runtime, &outs, &quote!(hint), Refine::No);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
         }
         // Refined: the straight-line code reports what Newton did; a wrapper drops it.
-        Shape::Ik { refine: true } => {
-            let finish = quote!(#runtime::ik::check_pose(pose)
-                .and_then(|()| #runtime::ik::finish(&[#(#outs),*], &RANGES, hint, IK_REACH_TOLERANCE))
-                .and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS)));
-            (
-                quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
-                finish,
-            )
-        }
+        Shape::Ik { refine: true } => (
+            quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
+            ik_finish(runtime, &outs, &quote!(hint), Refine::Reported),
+        ),
         Shape::IkAll { n, refine } => {
             let items = outs.chunks(runtime_ik_raw()).enumerate().map(|(k, c)| {
                 let k = Literal::usize_unsuffixed(k);
-                ik_finish(runtime, c, refine, &quote!(&hints[#k]))
+                let how = if refine { Refine::Silent } else { Refine::No };
+                ik_finish(runtime, c, &quote!(&hints[#k]), how)
             });
             let n = Literal::usize_unsuffixed(n);
             (
@@ -209,19 +205,31 @@ fn runtime_ik_raw() -> usize {
     kidym_runtime::ik::RAW
 }
 
+/// Whether and how a configuration's closed-form solution is refined by Newton's method.
+#[derive(Clone, Copy)]
+enum Refine {
+    /// Exact wrist: the closed form is the answer.
+    No,
+    /// Refined; the result carries the [`kidym_runtime::ik::Refinement`].
+    Reported,
+    /// Refined; only the joint values are returned.
+    Silent,
+}
+
 /// `finish` (and Newton refinement) of one configuration's raw outputs.
 fn ik_finish(
     runtime: &TokenStream,
     raw: &[TokenStream],
-    refine: bool,
     hint: &TokenStream,
+    how: Refine,
 ) -> TokenStream {
-    let finish = quote!(#runtime::ik::check_pose(pose)
-        .and_then(|()| #runtime::ik::finish(&[#(#raw),*], &RANGES, #hint, IK_REACH_TOLERANCE)));
-    if refine {
-        quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS).map(|(q, _)| q)))
-    } else {
-        finish
+    let finish =
+        quote!(#runtime::ik::finish(&[#(#raw),*], pose, &RANGES, #hint, IK_REACH_TOLERANCE));
+    let refined = quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS)));
+    match how {
+        Refine::No => finish,
+        Refine::Reported => refined,
+        Refine::Silent => quote!(#refined.map(|(q, _)| q)),
     }
 }
 

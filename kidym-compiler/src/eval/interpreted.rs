@@ -199,8 +199,7 @@ impl Interpreted {
             .ik
             .as_ref()
             .map_or(ik::REACH_TOLERANCE, |ik| ik.reach_tolerance());
-        ik::check_pose(pose)?;
-        let q = ik::finish(&raw, &ranges, hint, tol)?;
+        let q = ik::finish(&raw, pose, &ranges, hint, tol)?;
         if !self.compiled.ik.as_ref().is_some_and(|ik| ik.refine) {
             return Ok((q, None));
         }
