@@ -14,6 +14,13 @@ fn kidym(args: &[&str]) -> Output {
         .expect("the kidym binary runs")
 }
 
+/// Runs `kidym`, asserts that it succeeded and returns its standard output.
+fn kidym_ok(args: &[&str]) -> String {
+    let o = kidym(args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    stdout(&o)
+}
+
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
@@ -32,9 +39,7 @@ fn temp_csv(name: &str, text: &str) -> std::path::PathBuf {
 
 #[test]
 fn check_summarises_the_model_with_operation_counts() {
-    let o = kidym(&["check", "models/puma560.toml"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
+    let out = kidym_ok(&["check", "models/puma560.toml"]);
     assert!(
         out.contains("coordinates  6 (q1, q2, q3, q4, q5, q6)"),
         "{out}"
@@ -52,9 +57,7 @@ fn check_summarises_the_model_with_operation_counts() {
 
 #[test]
 fn expand_prints_formatted_rust_with_the_models_names() {
-    let o = kidym(&["expand", "models/puma560.toml"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let code = stdout(&o);
+    let code = kidym_ok(&["expand", "models/puma560.toml"]);
     syn::parse_file(&code).expect("the expansion is valid Rust");
     assert!(code.contains("pub mod puma560 {"));
     assert!(code.contains("pub fn inverse_dynamics<S: ::kidym::runtime::Scalar>("));
@@ -89,14 +92,12 @@ fn dynamics_reads_columns_in_any_order_and_prints_exact_values() {
         states.push((q, qd, qdd));
     }
     let path = temp_csv("states.csv", &text);
-    let o = kidym(&[
+    let out = kidym_ok(&[
         "dynamics",
         "models/puma560.toml",
         "--states",
         path.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("M1,M2,M3,M4,M5,M6"));
     for (line, (q, qd, qdd)) in lines.zip(&states) {
@@ -168,9 +169,7 @@ fn fk_prints_the_pose_of_the_chosen_body() {
         if let Some(b) = body {
             args.extend(["--body", b]);
         }
-        let o = kidym(&args);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let out = stdout(&o);
+        let out = kidym_ok(&args);
         let mut lines = out.lines();
         assert_eq!(lines.next(), Some("x,y,z,qw,qx,qy,qz"));
         let got: Vec<f64> = lines
@@ -217,14 +216,12 @@ fn ik_writes_every_configuration_of_every_pose() {
     text += "9,9,9,1,0,0,0,1\n";
     text += "0.5,0.1,0.3,1,1,0,0,1\n";
     let path = temp_csv("poses.csv", &text);
-    let o = kidym(&[
+    let out = kidym_ok(&[
         "ik",
         "models/puma560.toml",
         "--poses",
         path.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("pose,config,q1,q2,q3,q4,q5,q6,status"));
     let rows: Vec<&str> = lines.collect();
@@ -269,14 +266,12 @@ fn ik_takes_the_three_tool_points() {
             .join(",")
     );
     let path = temp_csv("points.csv", &text);
-    let o = kidym(&[
+    let out = kidym_ok(&[
         "ik",
         "models/welder.toml",
         "--poses",
         path.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
     let upper = out
         .lines()
         .find(|l| l.starts_with("0,upper,"))
@@ -298,9 +293,7 @@ mod welder_spiral;
 
 #[test]
 fn run_prints_the_same_table_as_the_generated_code() {
-    let o = kidym(&["run", "models/welder.toml", "--motion", "spiral"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let cli = stdout(&o);
+    let cli = kidym_ok(&["run", "models/welder.toml", "--motion", "spiral"]);
     assert_eq!(
         cli,
         welder_spiral::table(),
@@ -315,7 +308,7 @@ fn run_prints_the_same_table_as_the_generated_code() {
 #[test]
 fn run_writes_json_and_csv_and_rejects_bad_requests() {
     let dir = std::env::temp_dir().join(format!("kidym-run-{}", std::process::id()));
-    let o = kidym(&[
+    let out = kidym_ok(&[
         "run",
         "models/welder.toml",
         "--motion",
@@ -328,8 +321,7 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
         "--configurations",
         "upper,lower",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
     let configs = doc["configurations"].as_array().unwrap();
     assert_eq!(configs.len(), 2);
     for c in configs {
