@@ -136,6 +136,34 @@ fn missing_columns_are_named() {
 }
 
 #[test]
+fn a_column_named_twice_is_rejected() {
+    let path = temp_csv("twice.csv", "q1,q2,q3,q4,q5,q3,q6\n0,0,0,0,0,1,0\n");
+    let o = kidym(&[
+        "fk",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("`q3` appears twice") && err.contains("columns 3 and 6"),
+        "{err}"
+    );
+    // A column the command does not read may repeat.
+    let path = temp_csv(
+        "extra_twice.csv",
+        "q1,q2,q3,q4,q5,q6,x,x\n0,0,0,0,0,0,1,2\n",
+    );
+    kidym_ok(&[
+        "fk",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
+}
+
+#[test]
 fn bad_numbers_name_line_and_column() {
     let path = temp_csv(
         "bad.csv",
@@ -348,6 +376,23 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
     let upper = std::fs::read_to_string(dir.join("upper.csv")).unwrap();
     assert!(upper.starts_with("t,q1,"), "{}", &upper[..60]);
     assert_eq!(upper.lines().count(), 202);
+    // An even number of samples is made odd, and the user is told.
+    let o = kidym(&[
+        "run",
+        "models/welder.toml",
+        "--motion",
+        "spiral",
+        "--samples",
+        "200",
+        "--configurations",
+        "lower",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("using 201 instead of 200") && stdout(&o).contains("201 samples"),
+        "{}",
+        stderr(&o)
+    );
     // unknown motion, configuration, criterion
     for (args, want) in [
         (vec!["--motion", "zigzag"], "has no motion `zigzag`"),
@@ -358,6 +403,15 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
         (
             vec!["--motion", "spiral", "--criterion", "cheapest"],
             "unknown criterion",
+        ),
+        (
+            vec![
+                "--motion",
+                "spiral",
+                "--configurations",
+                "upper,lower,upper",
+            ],
+            "`upper` is named twice",
         ),
     ] {
         let mut a = vec!["run", "models/welder.toml"];

@@ -61,6 +61,11 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
             let mut idx = Vec::new();
             for n in names {
                 match all.iter().position(|a| a == n) {
+                    Some(i) if idx.contains(&i) => {
+                        return Err(Failure(format!(
+                            "error: the configuration `{n}` is named twice in --configurations\n  = help: name each configuration once"
+                        )));
+                    }
                     Some(i) => idx.push(i),
                     None => {
                         return Err(Failure(format!(
@@ -83,6 +88,13 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
         progress: terminal.then_some(progress as fn(usize, usize)),
         ..Options::default()
     };
+    if options.samples() != r.samples {
+        eprintln!(
+            "note: composite Simpson's rule needs an odd number of samples, at least 3: using {} instead of {}",
+            options.samples(),
+            r.samples
+        );
+    }
     let result = compare(&interp, &motion, &options);
     if terminal {
         eprint!("\r{:50}\r", "");

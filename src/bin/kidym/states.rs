@@ -45,9 +45,22 @@ pub fn read_columns(path: &Path, columns: &[String], help: &str) -> Result<State
     let mut index = Vec::new();
     let mut missing = Vec::new();
     for c in columns {
-        match header.iter().position(|h| h == c) {
-            Some(i) => index.push(i),
-            None => missing.push(c.as_str()),
+        let mut at = header
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h == c)
+            .map(|(i, _)| i);
+        match (at.next(), at.next()) {
+            (Some(i), None) => index.push(i),
+            (Some(i), Some(j)) => {
+                // Which of the two is meant cannot be guessed; taking either drops the other.
+                return Err(Failure(format!(
+                    "error: `{file}`: the column `{c}` appears twice in the header (columns {} and {})\n  = help: keep one column of each name",
+                    i + 1,
+                    j + 1
+                )));
+            }
+            (None, _) => missing.push(c.as_str()),
         }
     }
     if !missing.is_empty() {
