@@ -17,6 +17,7 @@ mod validate;
 mod validate_bodies;
 mod validate_elements;
 mod validate_ik;
+mod validate_limits;
 mod validate_motion;
 mod validate_values;
 
