@@ -21,6 +21,20 @@ fn kidym_ok(args: &[&str]) -> String {
     stdout(&o)
 }
 
+/// Runs `kidym COMMAND models/puma560.toml --states FILE` on a CSV file with `text`, asserts
+/// that it failed with exit code 1 and returns its standard error.
+fn states_error(command: &str, file: &str, text: &str) -> String {
+    let path = temp_csv(file, text);
+    let o = kidym(&[
+        command,
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    stderr(&o)
+}
+
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
@@ -120,15 +134,11 @@ fn dynamics_reads_columns_in_any_order_and_prints_exact_values() {
 
 #[test]
 fn missing_columns_are_named() {
-    let path = temp_csv("partial.csv", "q1,q2,q3,q4,q5,q6,q1_v\n0,0,0,0,0,0,0\n");
-    let o = kidym(&[
+    let err = states_error(
         "dynamics",
-        "models/puma560.toml",
-        "--states",
-        path.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    let err = stderr(&o);
+        "partial.csv",
+        "q1,q2,q3,q4,q5,q6,q1_v\n0,0,0,0,0,0,0\n",
+    );
     assert!(
         err.contains("`q2_v`") && err.contains("`q6_a`") && !err.contains("`q1_v`"),
         "{err}"
@@ -137,15 +147,7 @@ fn missing_columns_are_named() {
 
 #[test]
 fn a_column_named_twice_is_rejected() {
-    let path = temp_csv("twice.csv", "q1,q2,q3,q4,q5,q3,q6\n0,0,0,0,0,1,0\n");
-    let o = kidym(&[
-        "fk",
-        "models/puma560.toml",
-        "--states",
-        path.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    let err = stderr(&o);
+    let err = states_error("fk", "twice.csv", "q1,q2,q3,q4,q5,q3,q6\n0,0,0,0,0,1,0\n");
     assert!(
         err.contains("`q3` appears twice") && err.contains("columns 3 and 6"),
         "{err}"
@@ -165,18 +167,11 @@ fn a_column_named_twice_is_rejected() {
 
 #[test]
 fn bad_numbers_name_line_and_column() {
-    let path = temp_csv(
+    let err = states_error(
+        "fk",
         "bad.csv",
         "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0,0,zero,0,0,0\n",
     );
-    let o = kidym(&[
-        "fk",
-        "models/puma560.toml",
-        "--states",
-        path.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    let err = stderr(&o);
     assert!(
         err.contains("line 3") && err.contains("`q3`") && err.contains("`zero`"),
         "{err}"
