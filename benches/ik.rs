@@ -149,14 +149,14 @@ fn ik_all_8(c: &mut Criterion) {
     group.finish();
 }
 
-/// Where the generated code's time goes (`kidym check models/puma560.toml`: `ik_all` is 514
-/// arithmetic operations, 22 sqrt, 22 atan2, 20 abs, 4 sign, 43 selects, then `ik::finish` for each
+/// Where the generated code's time goes (`kidym check models/puma560.toml`: `ik_all` is 465
+/// arithmetic operations, 20 sqrt, 20 atan2, 19 abs, 4 sign, 42 selects, then `ik::finish` for each
 /// of the 8 configurations):
 ///
 /// - `finish_x8`: `kidym::runtime::ik::finish` on the 8 configurations' raw outputs (the
 ///   angles and margins, computed beforehand by the interpreter), as `ik_all` ends.
-/// - `atan2_x22`: 22 `Scalar::atan2` calls (the `libm` crate's) on `(r sin θ, r cos θ)` for
-///   22 of the pose's 48 solution angles, r in [0.1, 2]; `std_atan2_x22`: the same through
+/// - `atan2_x20`: 20 `Scalar::atan2` calls (the `libm` crate's) on `(r sin θ, r cos θ)` for
+///   20 of the pose's 48 solution angles, r in [0.1, 2]; `std_atan2_x20`: the same through
 ///   std (glibc's), for comparison.
 fn parts(c: &mut Criterion) {
     use kidym::runtime::Scalar;
@@ -178,7 +178,7 @@ fn parts(c: &mut Criterion) {
         })
         .collect();
     let mut rng = common::Rng::new(0xA7A2);
-    let pairs: Vec<[(f64, f64); 22]> = poses
+    let pairs: Vec<[(f64, f64); 20]> = poses
         .iter()
         .map(|p| {
             let sols = puma560::ik_all(p, &hints).map(|s| s.unwrap());
@@ -208,7 +208,7 @@ fn parts(c: &mut Criterion) {
     });
 
     let mut i = 0;
-    group.bench_function("atan2_x22", |b| {
+    group.bench_function("atan2_x20", |b| {
         b.iter(|| {
             let p = black_box(&pairs[i % N]);
             i += 1;
@@ -217,7 +217,7 @@ fn parts(c: &mut Criterion) {
     });
 
     let mut i = 0;
-    group.bench_function("std_atan2_x22", |b| {
+    group.bench_function("std_atan2_x20", |b| {
         b.iter(|| {
             let p = black_box(&pairs[i % N]);
             i += 1;

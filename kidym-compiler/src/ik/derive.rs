@@ -14,7 +14,9 @@
 
 use super::geometry::Arm;
 use super::subproblems::{Angle, TINY, circle_plane, circle_plane_with, circle_point};
-use super::vec3::{dot as cdot, mat_vec as cmv, perpendicular, transpose};
+use super::vec3::{
+    dot as cdot, mat_vec as cmv, norm, perpendicular, scale, sub as vsub3, transpose,
+};
 use crate::mech::spatial::{self, M3, V3};
 use crate::sym::{ExprId, Func, Graph};
 
@@ -84,6 +86,32 @@ pub fn solve(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Sig
     solve_direct(g, arm, rt, pt, hint, signs)
 }
 
+/// `|x|²` without θ1, where joint 2's origin is `α u1 + β a2` (on axis 1, offset along
+/// axis 2 — the common layouts): with `v = Rot(u1, θ1)ᵀ w1`, `v · u1 = w1 · u1` and the
+/// shoulder equation fixes `v · a2 = d2`, so `|v − C2.p|² = |w1|² + |C2.p|² − 2α w1·u1 − 2β d2`
+/// is the same for both shoulder solutions, which then share the elbow's expressions (two
+/// `atan2` fewer in `ik_all`). `None` for other layouts.
+fn elbow_distance_squared(g: &mut Graph, arm: &Arm, w1: V3, d2: f64) -> Option<ExprId> {
+    let (c2, u1) = (&arm.before[1], arm.axis[0]);
+    let a2 = cmv(&c2.r, arm.axis[1]);
+    let alpha = cdot(c2.p, u1);
+    let beta = if cdot(u1, a2).abs() <= 1e-12 {
+        cdot(c2.p, a2)
+    } else {
+        0.0
+    };
+    let rest = vsub3(vsub3(c2.p, scale(u1, alpha)), scale(a2, beta));
+    if norm(rest) > 1e-12 {
+        return None;
+    }
+    let ww = spatial::dot(g, w1, w1);
+    let wu = spatial::dot_const(g, u1, w1);
+    let t = g.scale(-2.0 * alpha, wu);
+    let k = g.cst(cdot(c2.p, c2.p) - 2.0 * beta * d2);
+    let s = g.add(ww, t);
+    Some(g.add(s, k))
+}
+
 fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: Signs) -> Solution {
     let [c1, c2, c3, c4, c5, c6] = arm.before;
     let [u1, u2, u3, u4, u5, u6] = arm.axis;
@@ -109,8 +137,8 @@ fn solve_direct(g: &mut Graph, arm: &Arm, rt: &M3, pt: V3, hint: ExprId, signs: 
     let c2p = spatial::vconst(g, c2.p);
     let v2 = spatial::vsub(g, v, c2p);
     let x = spatial::cmv(g, &transpose(&c2.r), v2);
-    // 3. joint 3: |C3.p + C3.r Rot(u3, θ3) w3| = |x|
-    let x2 = spatial::dot(g, x, x);
+    // 3. joint 3: |C3.p + C3.r Rot(u3, θ3) w3| = |x|, with |x|² = |v − C2.p|².
+    let x2 = elbow_distance_squared(g, arm, w1, d2).unwrap_or_else(|| spatial::dot(g, x, x));
     let l = cdot(c3.p, c3.p) + cdot(arm.w3, arm.w3);
     let lc = g.cst(-l);
     let dd = g.add(x2, lc);
