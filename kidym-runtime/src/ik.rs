@@ -145,9 +145,16 @@ pub const REACH_TOLERANCE: f64 = 1e-12;
 /// about a thousand rad/s²).
 pub const MAX_RATE: [f64; 2] = [1e3, 1e5];
 
-/// A spread (m, or sine units for the wrist) below this is near enough to its singular
-/// boundary for unbounded rates to be the boundary's doing; above, they are the motion's.
-pub const SINGULAR_SPREAD: f64 = 1e-6;
+/// A spread (sine of the half-angle between a subproblem's two roots) below this is near
+/// enough to its singular boundary for rates above [`MAX_RATE`] to be the boundary's
+/// doing; above, they are the motion's. Next to a boundary a joint rate grows like
+/// (tool speed) / (radius · spread) and an acceleration like the square of that over the
+/// spread, and a spread of 0.1 is within radius · 0.005 of the shoulder or elbow boundary
+/// (under a millimetre for arm radii up to 0.2 m) or 6° from the straight wrist: rates of
+/// 1e3 rad/s above it take tool speeds of tens of m/s or turns of 100 rad/s — the
+/// motion's doing. (With 1e-6 here, a wrist that nears the shoulder boundary was "too
+/// fast" until 18 µm before it.)
+pub const SINGULAR_SPREAD: f64 = 0.1;
 
 /// How far from 1 a pose quaternion's norm may be (rounding of a normalised quaternion is
 /// ~1e-16; a pose read from text with six digits is ~1e-6).
@@ -305,13 +312,18 @@ pub struct Refinement {
 /// Newton's method on the exact forward kinematics from `q` (the idealised analytic
 /// solution), until the pose error is below `1e-13` (m + rad): `fk` gives the tool pose,
 /// `jacobian` its geometric Jacobian (rows: linear then angular velocity, absolute frame).
-/// On jets, two more steps carry the derivatives to convergence too.
+/// On jets, two more steps carry the derivatives to convergence too. The result is
+/// wrapped into `ranges` nearest `hint` as [`finish`] does (next to the wrist singularity
+/// Newton may turn joints 4 and 6 by whole turns); a result whose value or rates are not
+/// finite is [`IkError::NoConvergence`].
 pub fn refine<S: Scalar>(
     mut q: [S; 6],
     target: &Pose<S>,
     fk: impl Fn(&[S; 6]) -> Pose<S>,
     jacobian: impl Fn(&[S; 6]) -> [[S; 6]; 6],
     max_iterations: usize,
+    ranges: &[Option<(f64, f64)>; 6],
+    hint: &[f64; 6],
 ) -> Result<([S; 6], Refinement), IkError> {
     let extra = if q[0].rates() == [0.0; 2] && target.position[0].rates() == [0.0; 2] {
         0
@@ -342,6 +354,14 @@ pub fn refine<S: Scalar>(
             if by > SAME_CONFIGURATION {
                 return Err(IkError::LeftConfiguration { by });
             }
+            let finite = q.iter().all(|x| {
+                let [d1, d2] = x.rates();
+                (x.value() + d1 + d2).is_finite()
+            });
+            if !finite {
+                break;
+            }
+            let q = core::array::from_fn(|i| fit(q[i], ranges[i], hint[i]));
             return Ok((
                 q,
                 Refinement {
@@ -376,14 +396,15 @@ fn pose_error<S: Scalar>(target: &Pose<S>, pose: &Pose<S>) -> [S; 6] {
         (a[0][2] - a[2][0]) * 0.5,
         (a[1][0] - a[0][1]) * 0.5,
     ];
-    let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    let c = (a[0][0] + a[1][1] + a[2][2] - 1.0) * 0.5;
-    let theta = s.atan2(c);
-    // θ / sin θ, smooth at 0
-    let k = if s.value() > 1e-8 {
-        theta / s
+    // θ / sin θ, smooth at 0; no square root there, whose derivative is infinite at 0 (on
+    // jets a converged error would give NaN rates)
+    let s2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let k = if s2.value() > 1e-16 {
+        let s = s2.sqrt();
+        let c = (a[0][0] + a[1][1] + a[2][2] - 1.0) * 0.5;
+        s.atan2(c) / s
     } else {
-        S::cst(1.0) + s * s * (1.0 / 6.0)
+        S::cst(1.0) + s2 * (1.0 / 6.0)
     };
     [
         target.position[0] - pose.position[0],
@@ -502,12 +523,38 @@ mod tests {
     }
 
     #[test]
+    fn refine_puts_its_result_into_the_ranges() {
+        // a stand-in arm that turns its tool about x by q4: Newton keeps the whole turn it
+        // starts with, and the result is wrapped into q4's range
+        let turning = |q: &[f64; 6]| Pose {
+            position: [q[0], q[1], q[2]],
+            orientation: [libm::cos(q[3] / 2.0), libm::sin(q[3] / 2.0), 0.0, 0.0],
+        };
+        let target = turning(&[0.0, 0.0, 0.0, 0.1, 0.0, 0.0]);
+        let mut ranges = [None; 6];
+        ranges[3] = Some((-1.0, 1.0));
+        let start = [0.0, 0.0, 0.0, 2.0 * PI + 0.1, 0.0, 0.0];
+        let (q, _) = refine(start, &target, turning, identity, 30, &ranges, &[0.0; 6]).unwrap();
+        assert!((q[3] - 0.1).abs() < 1e-12, "{q:?}");
+        let (q, _) = refine(start, &target, turning, identity, 30, &[None; 6], &[7.0; 6]).unwrap();
+        assert!(
+            (q[3] - (2.0 * PI + 0.1)).abs() < 1e-12,
+            "nearest the hint: {q:?}"
+        );
+    }
+
+    #[test]
     fn refine_rejects_a_solution_of_another_configuration() {
         let near = cartesian(&[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
-        let (q, r) = refine([0.0; 6], &near, cartesian, identity, 30).unwrap();
+        let (q, r) = refine(
+            [0.0; 6], &near, cartesian, identity, 30, &[None; 6], &[0.0; 6],
+        )
+        .unwrap();
         assert_eq!((q[0], r.iterations), (0.1, 1));
         let far = cartesian(&[0.0, 0.9, 0.0, 0.0, 0.0, 0.0]);
-        match refine([0.0; 6], &far, cartesian, identity, 30) {
+        match refine(
+            [0.0; 6], &far, cartesian, identity, 30, &[None; 6], &[0.0; 6],
+        ) {
             Err(IkError::LeftConfiguration { by }) => assert_eq!(by, 0.9),
             other => panic!("{other:?}"),
         }
@@ -517,7 +564,9 @@ mod tests {
     fn refine_reports_the_iterations_it_did() {
         let target = cartesian(&[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
         let singular = |_: &[f64; 6]| [[0.0; 6]; 6];
-        match refine([0.0; 6], &target, cartesian, singular, 30) {
+        match refine(
+            [0.0; 6], &target, cartesian, singular, 30, &[None; 6], &[0.0; 6],
+        ) {
             Err(IkError::NoConvergence {
                 iterations,
                 residual,
@@ -526,7 +575,7 @@ mod tests {
         }
         // a Jacobian half the true one overshoots forever: q ← 2t − q
         let half = |q: &[f64; 6]| identity(q).map(|r| r.map(|x| 0.5 * x));
-        match refine([0.0; 6], &target, cartesian, half, 7) {
+        match refine([0.0; 6], &target, cartesian, half, 7, &[None; 6], &[0.0; 6]) {
             Err(IkError::NoConvergence { iterations, .. }) => assert_eq!(iterations, 7),
             other => panic!("{other:?}"),
         }

@@ -312,3 +312,42 @@ fn a_sample_exactly_on_the_wrist_singularity_and_a_straight_wrist_stay_feasible(
         assert!(k.crossings.len() <= 1, "{} crossings", k.crossings.len());
     }
 }
+
+/// A torch lowered and turned so that the wrist point enters the cylinder around axis 1
+/// that the shoulder offset leaves out of reach: the rates blow up at the shoulder boundary
+/// (about t = 0.61 s), and that is the reason given — not "too fast", and no numbers from
+/// past it.
+#[test]
+fn nearing_the_shoulder_boundary_is_singular_at_the_shoulder() {
+    let duration = 2.0;
+    let m = FnMotion::new(duration, move |t| {
+        let s = quintic(t, duration);
+        let half = s * 0.25; // rz(0.5 s) ry(π): [0, −sin(a/2), cos(a/2), 0]
+        Pose {
+            position: [Jet::cst(0.6), Jet::cst(0.15), s * -0.1 + 0.3],
+            orientation: [Jet::cst(0.0), -half.sin(), half.cos(), Jet::cst(0.0)],
+        }
+    });
+    let c = compare(&welder::Model, &m, &Options::default());
+    assert_eq!(c.selection, Selection::NoneFeasible);
+    let mut at_shoulder = 0;
+    for k in &c.configurations {
+        let why = k.infeasible.as_ref().unwrap();
+        match &why.reason {
+            Reason::Ik(IkError::Singular {
+                boundary: Boundary::Shoulder,
+                ..
+            }) => {
+                assert!(why.time > 0.6 && why.time < 0.62, "{}", why.time);
+                at_shoulder += 1;
+            }
+            // the configurations reaching over the back leave q2's range a little earlier
+            Reason::Range { .. } => assert!(why.time < 0.61, "{}", why.time),
+            other => panic!("{}: {other:?}", k.name),
+        }
+    }
+    assert_eq!(at_shoulder, 6);
+    let table = report::table(&c);
+    assert!(table.contains("singular at the shoulder") && !table.contains("too fast"));
+    assert!(!table.contains("NaN"));
+}

@@ -13,7 +13,7 @@ use kidym::runtime::compare::{
 };
 use kidym::runtime::ik::{Boundary, IkError};
 use kidym::runtime::motion::FnMotion;
-use kidym::runtime::{ArmModel, Jet, Model, Pose, report};
+use kidym::runtime::{ArmModel, Jet, Model, Pose, Scalar, report};
 
 kidym::model!("models/welder.toml");
 

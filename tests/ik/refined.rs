@@ -97,3 +97,78 @@ fn an_arm_without_shoulder_offset_is_solved_in_every_configuration() {
         n += 1;
     }
 }
+
+kidym::model!("tests/data/puma560_near_pieper.toml");
+
+/// Refinement on jets: q̇ and q̈ of every refined configuration are finite, and the
+/// configuration the joint motion is in returns that motion's own rates; every result is
+/// in its joint ranges where a whole turn puts it there (Newton may turn joints 4 and 6 by
+/// turns next to the wrist singularity).
+#[test]
+fn near_pieper_refinement_on_jets_gives_exact_rates_and_angles_in_range() {
+    use puma560_near_pieper as near;
+    let m = Interpreted::new(
+        kidym::compiler::compile_file(std::path::Path::new("tests/data/puma560_near_pieper.toml"))
+            .unwrap(),
+    );
+    let mut rng = Rng::new(78);
+    let (mut poses, mut matched) = (0, 0);
+    while poses < 200 {
+        let q0 = random_q(&mut rng, &near::RANGES);
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.range(-1.0, 1.0));
+        let qdd: [f64; 6] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+        let qj: [Jet; 6] = std::array::from_fn(|i| Jet::new(q0[i], qd[i], qdd[i]));
+        let pose = near::forward_kinematics(&qj);
+        // generic poses, as in the test above: next to a boundary (the straight wrist, say)
+        // the 3 mm miss can remove a branch or let Newton reach a neighbouring solution
+        let p = m.call("forward_kinematics", &[&q0[..]]).unwrap();
+        let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
+        if !raw
+            .chunks(12)
+            .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
+        {
+            continue;
+        }
+        poses += 1;
+        let before = matched;
+        for r in near::ik_all(&pose, &[q0; 8]) {
+            let q = r.unwrap_or_else(|e| panic!("{q0:?}: {e}"));
+            for (i, x) in q.iter().enumerate() {
+                assert!(
+                    x.v.is_finite() && x.d1.is_finite() && x.d2.is_finite(),
+                    "{q:?}"
+                );
+                let (lo, hi) = near::RANGES[i].unwrap();
+                let turns = ((lo - x.v) / (2.0 * PI)).ceil();
+                let fits = x.v + 2.0 * PI * turns <= hi;
+                assert!(
+                    !fits || (lo..=hi).contains(&x.v),
+                    "q{} = {} outside [{lo}, {hi}]",
+                    i + 1,
+                    x.v
+                );
+            }
+            let v = q.map(|x| x.v);
+            if angle_distance(&v, &q0) < 1e-8 {
+                matched += 1;
+                for i in 0..6 {
+                    assert!(
+                        (q[i].d1 - qd[i]).abs() < 1e-8,
+                        "q̇{}: {} vs {}",
+                        i + 1,
+                        q[i].d1,
+                        qd[i]
+                    );
+                    assert!(
+                        (q[i].d2 - qdd[i]).abs() < 1e-6,
+                        "q̈{}: {} vs {}",
+                        i + 1,
+                        q[i].d2,
+                        qdd[i]
+                    );
+                }
+            }
+        }
+        assert!(matched > before, "{q0:?} not found again");
+    }
+}

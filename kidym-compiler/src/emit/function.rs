@@ -225,7 +225,7 @@ fn ik_finish(
 ) -> TokenStream {
     let finish =
         quote!(#runtime::ik::finish(&[#(#raw),*], pose, &RANGES, #hint, IK_REACH_TOLERANCE));
-    let refined = quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS)));
+    let refined = quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS, &RANGES, #hint)));
     match how {
         Refine::No => finish,
         Refine::Reported => refined,

@@ -219,7 +219,7 @@ impl Interpreted {
                 .unwrap_or_else(|| vec![S::cst(0.0); 36]);
             std::array::from_fn(|r| std::array::from_fn(|c| j[6 * r + c]))
         };
-        ik::refine(q, pose, fk, jac, iterations).map(|(q, r)| (q, Some(r)))
+        ik::refine(q, pose, fk, jac, iterations, &ranges, hint).map(|(q, r)| (q, Some(r)))
     }
 }
 
