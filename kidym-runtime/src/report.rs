@@ -180,12 +180,7 @@ pub fn table(c: &Comparison) -> String {
             .as_ref()
             .and_then(|m| c.criterion_used.value(m))
             .map_or(String::new(), |v| {
-                let unit = if c.criterion_used == crate::compare::Criterion::PeakDrive {
-                    "N·m"
-                } else {
-                    "J"
-                };
-                format!(" ({} {unit})", Sig(v))
+                format!(" ({} {})", Sig(v), c.criterion_used.unit())
             })
     };
     match &c.selection {

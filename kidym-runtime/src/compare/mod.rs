@@ -85,20 +85,23 @@ pub enum Criterion {
     Electrical,
     /// The smallest largest `|M_i|` over the motion and the drives.
     PeakDrive,
+    /// The smallest largest `|q̇_i|` over the motion and the coordinates.
+    PeakRate,
 }
 
 impl Criterion {
     /// Every criterion, in the order of the documentation.
-    pub const ALL: [Criterion; 5] = [
+    pub const ALL: [Criterion; 6] = [
         Criterion::TotalWork,
         Criterion::EnergyDrawn,
         Criterion::EnergyAbsolute,
         Criterion::Electrical,
         Criterion::PeakDrive,
+        Criterion::PeakRate,
     ];
 
     /// The criterion's name on the command line and in JSON: `total-work`, `energy-drawn`,
-    /// `energy-absolute`, `electrical`, `peak-drive`.
+    /// `energy-absolute`, `electrical`, `peak-drive`, `peak-rate`.
     pub fn name(self) -> &'static str {
         match self {
             Criterion::TotalWork => "total-work",
@@ -106,6 +109,7 @@ impl Criterion {
             Criterion::EnergyAbsolute => "energy-absolute",
             Criterion::Electrical => "electrical",
             Criterion::PeakDrive => "peak-drive",
+            Criterion::PeakRate => "peak-rate",
         }
     }
 
@@ -117,6 +121,16 @@ impl Criterion {
             Criterion::EnergyAbsolute => "least absolute energy, J",
             Criterion::Electrical => "least electrical energy drawn, with copper losses, J",
             Criterion::PeakDrive => "least peak |drive value|, N·m",
+            Criterion::PeakRate => "least peak |joint rate|, rad/s",
+        }
+    }
+
+    /// The unit of the criterion's value.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Criterion::PeakDrive => "N·m",
+            Criterion::PeakRate => "rad/s",
+            _ => "J",
         }
     }
 }
@@ -228,7 +242,7 @@ mod tests {
             assert!(
                 UnknownCriterion
                     .to_string()
-                    .ends_with("electrical, peak-drive")
+                    .ends_with("electrical, peak-drive, peak-rate")
             );
         }
     }

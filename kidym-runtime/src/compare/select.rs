@@ -6,7 +6,7 @@ use std::vec::Vec;
 impl Criterion {
     /// The number this criterion minimises for a configuration's measures: `|total work|`,
     /// energy drawn, absolute energy, electrical energy (`None` without motor constants),
-    /// or the largest peak `|M_i|`.
+    /// the largest peak `|M_i|`, or the largest peak `|q̇_i|`.
     pub fn value(self, m: &Measures) -> Option<f64> {
         match self {
             Criterion::TotalWork => Some(m.total_work.abs()),
@@ -14,6 +14,7 @@ impl Criterion {
             Criterion::EnergyAbsolute => Some(m.energy_absolute),
             Criterion::Electrical => m.electrical,
             Criterion::PeakDrive => Some(m.largest_peak_drive().1),
+            Criterion::PeakRate => Some(m.largest_peak_rate().1),
         }
     }
 }
@@ -56,6 +57,10 @@ mod tests {
     use std::vec;
 
     fn config(total: f64, drawn: f64) -> Configuration {
+        config_with_rate(total, drawn, 1.0)
+    }
+
+    fn config_with_rate(total: f64, drawn: f64, rate: f64) -> Configuration {
         Configuration {
             index: 0,
             name: String::new(),
@@ -67,7 +72,7 @@ mod tests {
                 energy_absolute: 2.0 * drawn - total,
                 electrical: None,
                 peak_drive: vec![drawn],
-                peak_rate: vec![1.0],
+                peak_rate: vec![0.5, rate],
                 kinetic_start: 0.0,
                 kinetic_end: 0.0,
                 potential_start: 0.0,
@@ -96,6 +101,14 @@ mod tests {
             Selection::Chosen(0)
         );
         assert_eq!(select(&c, Criterion::PeakDrive, 1e-9), Selection::Chosen(0));
+        let rates = vec![
+            config_with_rate(-3.0, 1.0, 2.0),
+            config_with_rate(2.0, 2.5, 0.7),
+        ];
+        assert_eq!(
+            select(&rates, Criterion::PeakRate, 1e-9),
+            Selection::Chosen(1)
+        );
         assert_eq!(
             select(&c, Criterion::Electrical, 1e-9),
             Selection::NoneFeasible

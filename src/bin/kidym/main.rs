@@ -63,7 +63,7 @@ enum Command {
         #[arg(long, default_value_t = 1001)]
         samples: usize,
         /// The selection criterion: total-work (the paper's), energy-drawn,
-        /// energy-absolute, electrical, peak-drive.
+        /// energy-absolute, electrical, peak-drive, peak-rate.
         #[arg(long, default_value = "total-work")]
         criterion: String,
         /// Print one JSON document instead of the table.
