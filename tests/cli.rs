@@ -249,10 +249,26 @@ fn ik_writes_every_configuration_of_every_pose() {
     assert_eq!(lines.next(), Some("pose,config,q1,q2,q3,q4,q5,q6,status"));
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 4 * 8);
+    let mut outside_rows = 0;
     for row in &rows[..16] {
         let cells: Vec<&str> = row.split(',').collect();
-        assert_eq!(cells[8], "ok", "{row}");
         let q: [f64; 6] = std::array::from_fn(|i| cells[2 + i].parse().unwrap());
+        // a solution outside a joint range (q3 = 0.8 > π/4 in the first pose) says so
+        let outside = q
+            .iter()
+            .zip(&puma560::RANGES)
+            .position(|(&v, r)| r.is_some_and(|(lo, hi)| v < lo || v > hi));
+        match outside {
+            None => assert_eq!(cells[8], "ok", "{row}"),
+            Some(i) => {
+                assert!(
+                    cells[8].starts_with(&format!("ok; but q{} = ", i + 1))
+                        && cells[8].contains("is outside its range"),
+                    "{row}"
+                );
+                outside_rows += 1;
+            }
+        }
         let pose_index: usize = cells[0].parse().unwrap();
         let want = puma560::forward_kinematics(&qs[pose_index]);
         let got = puma560::forward_kinematics(&q);
@@ -260,6 +276,7 @@ fn ik_writes_every_configuration_of_every_pose() {
             assert!((want.position[i] - got.position[i]).abs() < 1e-10);
         }
     }
+    assert!(outside_rows > 0, "q3 = 0.8 lies outside q3's range");
     for row in &rows[24..] {
         assert!(
             row.contains("not a unit quaternion (norm 1.414214e0)"),

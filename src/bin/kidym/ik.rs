@@ -95,13 +95,27 @@ pub fn ik(model: &Path, poses: &Path) -> Result<String, Failure> {
                 Ok((q, report)) => {
                     hints[k] = q;
                     let vals: Vec<String> = q.iter().map(|&v| number(v)).collect();
-                    let status = match report {
+                    let mut status = match report {
                         None => "ok".to_string(),
                         Some(r) => format!(
                             "ok (Newton: {} iterations, residual {:.1e})",
                             r.iterations, r.residual
                         ),
                     };
+                    // a solution no whole turn brings into its [limits] range: say so
+                    let outside = c.model.coordinates.iter().zip(&q).find_map(|(cd, &v)| {
+                        let (lo, hi) = cd.range?;
+                        (v < lo || v > hi).then(|| {
+                            format!(
+                                "; but {} = {} rad is outside its range {} to {} rad",
+                                cd.name,
+                                number(v),
+                                number(lo),
+                                number(hi)
+                            )
+                        })
+                    });
+                    status += outside.as_deref().unwrap_or("");
                     let _ = writeln!(out, "{r},{n},{},{}", vals.join(","), csv_text(&status));
                 }
                 Err(e) => {
