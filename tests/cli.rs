@@ -325,6 +325,23 @@ fn ik_takes_the_three_tool_points() {
         err.contains("x,y,z,qw,qx,qy,qz") && err.contains("K_x,K_y,K_z,E_x"),
         "{err}"
     );
+    // points with one column missing: that column is named
+    let partial = temp_csv(
+        "partial_points.csv",
+        "K_x,K_y,K_z,E_x,E_y,E_z,D_x,D_y\n0,0,0,0,0,0,0,0\n",
+    );
+    let o = kidym(&[
+        "ik",
+        "models/welder.toml",
+        "--poses",
+        partial.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("lacks the column `D_z`") && !err.contains("`qw`"),
+        "{err}"
+    );
 }
 
 #[path = "../examples/welder_spiral.rs"]

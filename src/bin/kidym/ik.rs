@@ -30,10 +30,12 @@ pub fn ik(model: &Path, poses: &Path) -> Result<String, Failure> {
             .flat_map(|p| ["x", "y", "z"].map(|a| format!("{p}_{a}")))
             .collect()
     });
+    // points where the pose is incomplete and some point column is given (so that a missing
+    // point column is named, not the whole pose)
     let by_points = !pose_cols.iter().all(|c| have.contains(c))
         && point_cols
             .as_ref()
-            .is_some_and(|p| p.iter().all(|c| have.contains(c)));
+            .is_some_and(|p| p.iter().any(|c| have.contains(c)));
     let help = match &point_cols {
         Some(p) => format!(
             "give the tool pose as columns x,y,z,qw,qx,qy,qz, or the tool points as {}",
