@@ -3,6 +3,18 @@
 
 use super::*;
 
+/// The tool pose at `q` (position, quaternion) if it is generic: every idealised solution
+/// lies well inside its reach and away from its singular boundary. Next to a boundary where
+/// two branches merge (the straight wrist, say), a 3 mm miss can remove a branch or let
+/// Newton reach a neighbouring solution of the exact robot.
+fn generic_pose(m: &Interpreted, q: &[f64; 6]) -> Option<Vec<f64>> {
+    let p = m.call("forward_kinematics", &[&q[..]]).unwrap();
+    let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
+    raw.chunks(12)
+        .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
+        .then_some(p)
+}
+
 #[test]
 fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
     let c =
@@ -19,17 +31,9 @@ fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
     let mut poses = 0;
     while poses < 300 {
         let q = random_q(&mut rng, &puma560::RANGES);
-        let qs: Vec<f64> = q.to_vec();
-        let p = m.call("forward_kinematics", &[&qs]).unwrap();
-        // generic poses: every idealised solution lies well inside its reach (next to a
-        // boundary where two branches merge, the 3 mm offset can remove a branch)
-        let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
-        if !raw
-            .chunks(12)
-            .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
-        {
+        let Some(p) = generic_pose(&m, &q) else {
             continue;
-        }
+        };
         poses += 1;
         let pose = Pose {
             position: [p[0], p[1], p[2]],
@@ -119,14 +123,7 @@ fn near_pieper_refinement_on_jets_gives_exact_rates_and_angles_in_range() {
         let qdd: [f64; 6] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
         let qj: [Jet; 6] = std::array::from_fn(|i| Jet::new(q0[i], qd[i], qdd[i]));
         let pose = near::forward_kinematics(&qj);
-        // generic poses, as in the test above: next to a boundary (the straight wrist, say)
-        // the 3 mm miss can remove a branch or let Newton reach a neighbouring solution
-        let p = m.call("forward_kinematics", &[&q0[..]]).unwrap();
-        let raw = m.call("ik_all", &[&p, &[0.0; 48]]).unwrap();
-        if !raw
-            .chunks(12)
-            .all(|c| c[6..9].iter().all(|&e| e < -0.01) && c[9..12].iter().all(|&s| s > 0.2))
-        {
+        if generic_pose(&m, &q0).is_none() {
             continue;
         }
         poses += 1;

@@ -2,7 +2,7 @@
 
 use super::Model;
 use super::diagnostic::Diagnostic;
-use super::schema::RawFile;
+use super::schema::{Num, RawFile};
 use super::source::closest;
 use super::validate::Ctx;
 
@@ -49,17 +49,11 @@ impl Ctx<'_> {
                     model.coordinates[c].range = Some((lo, hi));
                 }
                 if let Some(r) = &l.rate {
-                    let Some(v) = self.number(r, "rate limit") else {
+                    let help = "rate is the largest |rate| allowed, a positive number";
+                    let Some(v) = self.positive_limit(r, "rate limit", "rate limit", name, help)
+                    else {
                         continue;
                     };
-                    if v <= 0.0 {
-                        self.error(
-                            Diagnostic::new(format!("rate limit of `{name}` is {v}"), r.span())
-                                .label("not positive")
-                                .help("rate is the largest |rate| allowed, a positive number"),
-                        );
-                        continue;
-                    }
                     model.coordinates[c].max_rate = Some(v);
                 }
             } else if let Some(d) = model.drives.iter().position(|d| &d.name == name) {
@@ -75,19 +69,10 @@ impl Ctx<'_> {
                     continue;
                 }
                 if let Some(b) = &l.bound {
-                    let Some(v) = self.number(b, "drive bound") else {
+                    let help = "bound is the largest |value| of the drive, a positive number";
+                    let Some(v) = self.positive_limit(b, "drive bound", "bound", name, help) else {
                         continue;
                     };
-                    if v <= 0.0 {
-                        self.error(
-                            Diagnostic::new(format!("bound of `{name}` is {v}"), b.span())
-                                .label("not positive")
-                                .help(
-                                    "bound is the largest |value| of the drive, a positive number",
-                                ),
-                        );
-                        continue;
-                    }
                     model.drives[d].bound = Some(v);
                 }
             } else {
@@ -111,5 +96,27 @@ impl Ctx<'_> {
                 );
             }
         }
+    }
+
+    /// A positive number of `[limits]` (`what` for a non-number, `noun` for a non-positive
+    /// one, of `name`), or the error.
+    fn positive_limit(
+        &mut self,
+        v: &Num,
+        what: &str,
+        noun: &str,
+        name: &str,
+        help: &str,
+    ) -> Option<f64> {
+        let x = self.number(v, what)?;
+        if x <= 0.0 {
+            self.error(
+                Diagnostic::new(format!("{noun} of `{name}` is {x}"), v.span())
+                    .label("not positive")
+                    .help(help),
+            );
+            return None;
+        }
+        Some(x)
     }
 }
