@@ -405,6 +405,26 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
     let upper = std::fs::read_to_string(dir.join("upper.csv")).unwrap();
     assert!(upper.starts_with("t,q1,"), "{}", &upper[..60]);
     assert_eq!(upper.lines().count(), 202);
+    // an infeasible configuration's laws up to the sample before it failed
+    let dir2 = std::env::temp_dir().join(format!("kidym-cli-csv2-{}", std::process::id()));
+    kidym_ok(&[
+        "run",
+        "models/welder.toml",
+        "--motion",
+        "spiral",
+        "--samples",
+        "201",
+        "--csv",
+        dir2.to_str().unwrap(),
+        "--configurations",
+        "upper,back_upper",
+    ]);
+    let back = std::fs::read_to_string(dir2.join("back_upper.csv")).unwrap();
+    let rows = back.lines().count() - 1;
+    assert!(
+        rows > 150 && rows < 201,
+        "{rows} samples before t = 3.744 s"
+    );
     // An even number of samples is made odd, and the user is told.
     let o = kidym(&[
         "run",

@@ -107,7 +107,10 @@ fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
         r => panic!("{r:?}"),
     }
     assert!(why.time > 0.0 && why.time < 2.0);
-    assert!(k.measures.is_none() && k.samples.is_none());
+    // no measures; the laws up to the sample before the range is left
+    assert!(k.measures.is_none());
+    let kept = k.samples.as_ref().unwrap().len();
+    assert_eq!(c.time(kept), why.time);
     // the same motion without limits: the first sample beyond the range is at that time
     let free = compare(
         &interpret(&without_limits(&welder_text())),

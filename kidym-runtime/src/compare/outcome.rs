@@ -95,8 +95,8 @@ pub struct Configuration {
     /// Where its joint path continued in the other wrist branch (the wrist singularity,
     /// `q5 = 0`, crossed), in order of time.
     pub crossings: Vec<Crossing>,
-    /// Its sampled laws, if [`Options::keep_samples`](super::Options::keep_samples) and
-    /// feasible.
+    /// Its sampled laws, if [`Options::keep_samples`](super::Options::keep_samples): every
+    /// sample, or for an infeasible configuration those before the one where it failed.
     pub samples: Option<Samples>,
 }
 

@@ -481,7 +481,8 @@ impl Track {
             infeasible: self.failed,
             measures,
             crossings: self.crossings,
-            samples: if feasible { self.samples } else { None },
+            // an infeasible configuration keeps its laws up to the sample before it failed
+            samples: self.samples,
         }
     }
 }
