@@ -462,6 +462,21 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
             ],
             "`upper` is named twice",
         ),
+        (
+            vec!["--motion", "spiral", "--samples", "18446744073709551615"],
+            "help: give --samples 10000001 or fewer",
+        ),
+        (
+            vec![
+                "--motion",
+                "spiral",
+                "--samples",
+                "2000001",
+                "--csv",
+                "/nonexistent",
+            ],
+            "with --csv (which keeps every sample in memory)",
+        ),
     ] {
         let mut a = vec!["run", "models/welder.toml"];
         a.extend(args);
@@ -487,4 +502,41 @@ fn run_exits_non_zero_when_no_configuration_is_feasible() {
         "{err}"
     );
     assert!(stdout(&o).contains("out of reach"), "{}", stdout(&o));
+}
+
+#[test]
+fn a_closed_output_ends_the_run_quietly() {
+    // `kidym … | head -1`: the reader goes away; no panic, no message
+    use std::io::Read as _;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args(["expand", "models/welder.toml"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the kidym binary runs");
+    drop(child.stdout.take());
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    assert!(status.success(), "{status}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // a full disk is an error that says so
+    if let Ok(full) = std::fs::File::create("/dev/full") {
+        let o = Command::new(env!("CARGO_BIN_EXE_kidym"))
+            .args(["check", "models/welder.toml"])
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("error: cannot write the output"),
+            "{}",
+            stderr(&o)
+        );
+    }
 }

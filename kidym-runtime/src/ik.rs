@@ -59,9 +59,13 @@ pub enum IkError {
     /// The pose's orientation is not a unit quaternion (its norm is `norm`): the pose is
     /// not a rigid placement, so there is nothing to solve.
     NotUnitQuaternion {
-        /// The quaternion's norm (NaN for a non-finite pose).
+        /// The quaternion's norm.
         norm: f64,
     },
+    /// The pose (or the three points it is made from) holds a number that is not finite:
+    /// there is nothing to solve. On jets, a rate or acceleration counts too (a motion law
+    /// whose derivative is infinite at this time).
+    NotFinite,
     /// Newton refinement converged, but onto another configuration's solution: a shoulder,
     /// elbow or the middle wrist joint moved `by` rad from the idealised solution.
     LeftConfiguration {
@@ -118,6 +122,9 @@ impl fmt::Display for IkError {
             IkError::NotUnitQuaternion { norm } => write!(
                 f,
                 "the orientation is not a unit quaternion (norm {norm:.6e}); normalise it"
+            ),
+            IkError::NotFinite => f.write_str(
+                "the pose is not finite (a coordinate, or on jets a rate or acceleration, is infinite or not a number)",
             ),
             IkError::LeftConfiguration { by } => write!(
                 f,
@@ -176,6 +183,8 @@ pub const SAME_CONFIGURATION: f64 = 0.5;
 /// assert!(ik::check_pose(&ok).is_ok());
 /// let bad = Pose { orientation: [1.0, 1.0, 0.0, 0.0], ..ok };
 /// assert!(matches!(ik::check_pose(&bad), Err(ik::IkError::NotUnitQuaternion { .. })));
+/// let nan = Pose { position: [f64::NAN, 0.0, 0.0], ..ok };
+/// assert_eq!(ik::check_pose(&nan), Err(ik::IkError::NotFinite));
 /// ```
 #[inline]
 pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
@@ -187,8 +196,12 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
     if finite && (n2 - 1.0).abs() <= 2.0 * QUATERNION_TOLERANCE {
         return Ok(());
     }
-    let norm = if finite { libm::sqrt(n2) } else { f64::NAN };
-    Err(IkError::NotUnitQuaternion { norm })
+    if !(finite && n2.is_finite()) {
+        return Err(IkError::NotFinite);
+    }
+    Err(IkError::NotUnitQuaternion {
+        norm: libm::sqrt(n2),
+    })
 }
 
 /// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
@@ -287,7 +300,11 @@ fn ceil(x: f64) -> f64 {
 /// disagreement (m) and the sine of the triangle's angle.
 pub fn pose_from_points<S: Scalar>(raw: &[S; 9], tolerance: f64) -> Result<Pose<S>, IkError> {
     let sine = raw[8].value();
-    if sine.is_nan() || sine <= 1e-6 {
+    // guarded divisions keep the sine finite for finite points
+    if !(sine.is_finite() && (raw[0].value() + raw[1].value() + raw[2].value()).is_finite()) {
+        return Err(IkError::NotFinite);
+    }
+    if sine <= 1e-6 {
         return Err(IkError::Collinear { sine });
     }
     let by = raw[7].value();

@@ -439,9 +439,9 @@ pub fn csv(c: &Comparison, k: &Configuration) -> Option<String> {
 }
 
 /// Writes [`csv`] of every configuration whose samples were kept
-/// ([`Options::keep_samples`](crate::compare::Options::keep_samples); infeasible ones keep
-/// none) to `dir/<name>.csv`, creating `dir` if needed. Configurations without samples are
-/// skipped.
+/// ([`Options::keep_samples`](crate::compare::Options::keep_samples); an infeasible one
+/// up to the sample before it failed) to `dir/<name>.csv`, creating `dir` if needed.
+/// Configurations without samples are skipped.
 pub fn write_csv(c: &Comparison, dir: &Path) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
     for k in &c.configurations {

@@ -6,6 +6,7 @@
 mod energy;
 mod feasibility;
 mod reports;
+mod singular;
 
 use kidym::compiler::eval::Interpreted;
 use kidym::runtime::compare::{

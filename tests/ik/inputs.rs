@@ -68,8 +68,12 @@ fn no_nan_for_any_pose_and_no_answer_for_a_quaternion_that_is_not_unit() {
                     assert!(q.iter().all(|x| x.is_finite()), "{pose:?}: {q:?}");
                     solved += 1;
                 }
-                Err(IkError::NotUnitQuaternion { .. }) => {
-                    assert!(!unit, "{pose:?}");
+                Err(IkError::NotUnitQuaternion { norm }) => {
+                    assert!(!unit && norm.is_finite(), "{pose:?}");
+                    rejected += 1;
+                }
+                Err(IkError::NotFinite) => {
+                    assert!(!pose.to_array().iter().all(|x| x.is_finite()), "{pose:?}");
                     rejected += 1;
                 }
                 Err(_) => assert!(unit, "{pose:?}: {r:?}"),

@@ -55,7 +55,7 @@ impl Ctx<'_> {
                 Err(Some(
                     Diagnostic::new("time `t` is not allowed here", span.clone())
                         .label("time")
-                        .help("only the components of given forces (`force` elements) may depend on time"),
+                        .help("only the components of given forces (`force` elements) and the laws and `let` helpers of a `[[motion]]` may depend on time; a frame, a duration or a parameter may not"),
                 ))
             };
         }

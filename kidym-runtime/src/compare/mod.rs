@@ -57,13 +57,16 @@ mod outcome;
 mod pass;
 #[cfg(feature = "std")]
 mod select;
+#[cfg(feature = "std")]
+mod singular;
 
 #[cfg(feature = "std")]
 pub use outcome::{
     Comparison, Configuration, Crossing, Infeasibility, Measures, Reason, Samples, Selection,
+    sample_time,
 };
 #[cfg(feature = "std")]
-pub use pass::{JUMP_TOLERANCE, compare};
+pub use pass::{JUMP_TOLERANCE, KINK_TOLERANCE, compare};
 #[cfg(feature = "std")]
 pub use select::select;
 
@@ -189,8 +192,9 @@ pub struct Options {
     /// The configurations to follow (numbers as in `ArmModel::configuration_name`, in the
     /// order to report them); `None`: all.
     pub configurations: Option<std::vec::Vec<usize>>,
-    /// Whether to keep the sampled joint laws and drive values of the feasible
-    /// configurations (for export: `report::write_csv`). Default `false`.
+    /// Whether to keep the sampled joint laws and drive values of every configuration (an
+    /// infeasible one up to the sample before it failed), for export: `report::write_csv`.
+    /// They take `4 × 6 × samples` numbers per configuration. Default `false`.
     pub keep_samples: bool,
     /// Two configurations tie when their criterion values differ by at most this, relative
     /// to the larger. Default `1e-9`.

@@ -75,9 +75,16 @@ impl Comparison {
     }
 }
 
-/// `k T / (N − 1)`, exactly `T` at `k = N − 1`.
-pub(crate) fn sample_time(k: usize, n: usize, duration: f64) -> f64 {
-    (k as f64 * duration) / (n - 1) as f64
+/// The time of sample `k` of `n` over `[0, T]`: `k T / (N − 1)`, exactly `T` at
+/// `k = N − 1` (and finite for every finite `T`: the
+/// product `k T` may overflow where the sample time does not).
+pub fn sample_time(k: usize, n: usize, duration: f64) -> f64 {
+    let kt = k as f64 * duration;
+    if kt.is_finite() {
+        kt / (n - 1) as f64
+    } else {
+        duration * (k as f64 / (n - 1) as f64)
+    }
 }
 
 /// One configuration along the motion.
@@ -237,6 +244,18 @@ pub enum Reason {
         /// The unexplained step, rad.
         by: f64,
     },
+    /// A joint's rate changed between two samples by more than its accelerations explain
+    /// (by more than [`KINK_TOLERANCE`](super::KINK_TOLERANCE) and than `h max |q̈|`): a kink
+    /// in the joint law, which takes an impulsive drive moment — a corner in the tool law,
+    /// or a singular boundary touched between samples.
+    Kink {
+        /// The coordinate's name.
+        coordinate: String,
+        /// The change of its rate between the samples, rad/s.
+        change: f64,
+        /// The part its accelerations do not explain, rad/s.
+        by: f64,
+    },
     /// The model produced a number that is not finite.
     NotFinite {
         /// Which quantity.
@@ -289,6 +308,16 @@ impl fmt::Display for Reason {
             Reason::Jump { coordinate, by } => write!(
                 f,
                 "{coordinate} jumps by {} rad between samples, more than its rates explain (a near-singular swing; more samples may resolve it)",
+                Sig(*by)
+            ),
+            Reason::Kink {
+                coordinate,
+                change,
+                by,
+            } => write!(
+                f,
+                "the rate of {coordinate} changes by {} rad/s between samples, {} rad/s more than its accelerations explain (a kink: a corner in the tool law, or a singular boundary touched between samples; more samples tell which)",
+                Sig(*change),
                 Sig(*by)
             ),
             Reason::NotFinite { quantity } => {

@@ -2,6 +2,7 @@
 
 use super::outcome::sample_time;
 use super::quadrature::simpson_factor;
+use super::singular::{self, Sides};
 use super::{
     Comparison, Configuration, Criterion, Crossing, Infeasibility, Measures, Options, Reason,
     Samples, select,
@@ -20,10 +21,19 @@ use std::vec::Vec;
 /// ([`Reason::Jump`]).
 pub const JUMP_TOLERANCE: f64 = 0.1;
 
+/// The largest change (rad/s) of a joint's rate between two samples that its accelerations
+/// leave unexplained, `|q̇_k − q̇_{k−1} − h (q̈_k + q̈_{k−1}) / 2|`, when it is also more than
+/// the accelerations account for (`h max |q̈|`). Such a change is a kink in the joint law —
+/// an impulsive drive moment the samples cannot see: the tool law has a corner, or the
+/// path touched a singular boundary (the arm stretched) between two samples and came back
+/// ([`Reason::Kink`]). On a smooth path the unexplained change is `O(h³)`, and below `h
+/// max |q̈|` once the samples resolve the motion at all.
+pub const KINK_TOLERANCE: f64 = 1e-4;
+
 /// The six joints of an arm with closed-form IK.
 const DOF: usize = 6;
 
-type Solution = Result<[Jet; DOF], IkError>;
+pub(super) type Solution = Result<[Jet; DOF], IkError>;
 
 /// What stays fixed along the pass.
 struct Context {
@@ -58,6 +68,7 @@ struct Track {
     branch: usize,
     prev: [f64; DOF],
     prev_rate: [f64; DOF],
+    prev_acc: [f64; DOF],
     failed: Option<Infeasibility>,
     crossings: Vec<Crossing>,
     sums: Sums,
@@ -78,8 +89,13 @@ struct Track {
 /// The integrals are composite Simpson on these exact samples (order 4, see
 /// [`quadrature`](super::quadrature)).
 ///
-/// A configuration becomes infeasible at the first sample where its IK fails (out of reach,
-/// singular with unbounded rates), its path jumps ([`JUMP_TOLERANCE`]), a coordinate leaves
+/// A sample exactly on the wrist singularity, where the pose fixes only the sum of the
+/// outer wrist angles, is rebuilt from the IK just before and after it (see
+/// `compare/singular.rs`), so the joint laws and Simpson's order hold through it too.
+///
+/// A configuration becomes infeasible at the first sample where the motion gives no finite
+/// pose, its IK fails (out of reach, singular with unbounded rates), its path jumps
+/// ([`JUMP_TOLERANCE`]) or its rates do ([`KINK_TOLERANCE`]), a coordinate leaves
 /// its range or exceeds its rate limit, a drive exceeds its bound, or the model gives a
 /// non-finite number; the others continue. Nothing allocates per sample unless
 /// [`Options::keep_samples`] is set.
@@ -129,6 +145,7 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
             branch: c,
             prev: [0.0; DOF],
             prev_rate: [0.0; DOF],
+            prev_acc: [0.0; DOF],
             failed: None,
             crossings: Vec::new(),
             sums: Sums::default(),
@@ -164,6 +181,10 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         }
         let t = sample_time(k, n, duration);
         let pose = match motion.pose(Jet::variable(t)) {
+            Ok(p) if !p.to_array().iter().all(|x| x.is_finite()) => Err(IkError::NotFinite),
+            other => other,
+        };
+        let pose = match pose {
             Ok(p) => p,
             Err(e) => {
                 for tr in &mut tracks {
@@ -185,8 +206,21 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
             }
         }
         model.ik_all(&pose, &hints, &mut out);
+        // the IK on both sides of t, for paths exactly on the wrist singularity (rare)
+        let mut sides: Option<Sides> = None;
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
-            if let Err(reason) = tr.step(model, &cx, k, t, &out) {
+            let chosen = tr.choose(&cx, k, &out).map(|(q, branch)| {
+                let twin = cx.twins[tr.branch];
+                if !singular::on_singularity(&out, tr.branch, twin) {
+                    return (q, branch);
+                }
+                let s =
+                    sides.get_or_insert_with(|| Sides::evaluate(model, motion, t, q[4].d1, &hints));
+                let previous = (k > 0).then_some(&tr.prev);
+                s.rebuild(tr.branch, twin, previous, &q)
+                    .unwrap_or((q, branch))
+            });
+            if let Err(reason) = chosen.and_then(|(q, b)| tr.step(model, &cx, k, t, q, b)) {
                 tr.fail(t, reason);
             }
         }
@@ -325,16 +359,37 @@ impl Track {
         worst
     }
 
-    /// Sample `k` at time `t`: checks, dynamics, accumulation.
+    /// The coordinate whose rate change from the previous sample its accelerations explain
+    /// least, that unexplained change, and the change the accelerations account for.
+    #[inline]
+    fn unexplained_rate(&self, cx: &Context, q: &[Jet; DOF]) -> (usize, f64, f64) {
+        let mut worst = (0, 0.0, 0.0);
+        for (i, ((x, &r), &a)) in q
+            .iter()
+            .zip(&self.prev_rate)
+            .zip(&self.prev_acc)
+            .enumerate()
+        {
+            let d = (x.d1 - r - 0.5 * cx.h * (x.d2 + a)).abs();
+            let explained = cx.h * x.d2.abs().max(a.abs());
+            if d > explained && d > worst.1 {
+                worst = (i, d, explained);
+            }
+        }
+        worst
+    }
+
+    /// Sample `k` at time `t`, the joints `q` in IK branch `branch`: checks, dynamics,
+    /// accumulation.
     fn step<M: ArmModel>(
         &mut self,
         model: &M,
         cx: &Context,
         k: usize,
         t: f64,
-        out: &[Solution],
+        q: [Jet; DOF],
+        branch: usize,
     ) -> Result<(), Reason> {
-        let (q, branch) = self.choose(cx, k, out)?;
         let name = |i: usize| model.coordinate_name(i).to_string();
         let qv = q.map(|x| x.v);
         let qd = q.map(|x| x.d1);
@@ -349,6 +404,14 @@ impl Track {
             if by > JUMP_TOLERANCE {
                 return Err(Reason::Jump {
                     coordinate: name(i),
+                    by,
+                });
+            }
+            let (i, by, _) = self.unexplained_rate(cx, &q);
+            if by > KINK_TOLERANCE {
+                return Err(Reason::Kink {
+                    coordinate: name(i),
+                    change: qd[i] - self.prev_rate[i],
                     by,
                 });
             }
@@ -450,6 +513,7 @@ impl Track {
         }
         self.prev = qv;
         self.prev_rate = qd;
+        self.prev_acc = qdd;
         Ok(())
     }
 

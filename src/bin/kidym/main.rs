@@ -8,6 +8,7 @@ mod states;
 
 use clap::{Parser, Subcommand};
 use kidym::compiler::{self, Compiled};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -120,18 +121,29 @@ fn main() -> ExitCode {
             configurations: configurations.as_deref(),
         }),
     };
-    match result {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+    match result.and_then(|text| write_stdout(&text)) {
+        Ok(()) => ExitCode::SUCCESS,
         Err(Failure(text)) => {
-            eprint!("{text}");
+            // standard error may be closed too: nothing more to do then
+            let mut err = std::io::stderr().lock();
+            let _ = err.write_all(text.as_bytes());
             if !text.ends_with('\n') {
-                eprintln!();
+                let _ = err.write_all(b"\n");
             }
             ExitCode::FAILURE
         }
+    }
+}
+
+/// Writes the output. A reader that went away (`kidym … | head`) ends the run quietly, as
+/// for other command-line tools; any other failure (a full disk) is an error.
+pub fn write_stdout(text: &str) -> Result<(), Failure> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure(format!("error: cannot write the output: {e}")))
+        }
+        _ => Ok(()),
     }
 }
 

@@ -26,8 +26,35 @@ pub struct Run<'a> {
     pub configurations: Option<&'a [String]>,
 }
 
+/// The most samples `kidym run` takes: ten million are ~30 s for all eight configurations
+/// of a six-joint arm, far finer than any drive can follow.
+pub const MAX_SAMPLES: usize = 10_000_001;
+/// With `--csv` every sample of every configuration is kept in memory (24 numbers): at
+/// most a million (≈ 1.5 GB for eight configurations).
+pub const MAX_CSV_SAMPLES: usize = 1_000_001;
+
+fn check_samples(r: &Run<'_>) -> Result<(), Failure> {
+    let (max, what) = if r.csv.is_some() {
+        (
+            MAX_CSV_SAMPLES,
+            "with --csv (which keeps every sample in memory)",
+        )
+    } else {
+        (MAX_SAMPLES, "")
+    };
+    if r.samples > max {
+        return Err(Failure(format!(
+            "error: --samples {} is more than kidym run takes{}{what}\n  = help: give --samples {max} or fewer",
+            r.samples,
+            if what.is_empty() { "" } else { " " }
+        )));
+    }
+    Ok(())
+}
+
 /// Runs the comparison; `Err` also when no configuration is feasible (after printing).
 pub fn run(r: &Run<'_>) -> Result<String, Failure> {
+    check_samples(r)?;
     let c = load(r.model)?;
     let model_name = c.model.name.clone();
     let motions: Vec<String> = c.model.motions.iter().map(|m| m.name.clone()).collect();
@@ -115,7 +142,7 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
         report::table(&result)
     };
     if result.selection == Selection::NoneFeasible {
-        print!("{text}");
+        crate::write_stdout(&text)?;
         return Err(Failure(format!(
             "error: no configuration can carry out motion `{}`: every one is infeasible (reasons above)",
             r.motion

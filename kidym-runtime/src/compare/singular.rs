@@ -1,0 +1,165 @@
+//! Samples on the wrist singularity: the path's joints, rates and accelerations there,
+//! rebuilt from the IK just before and just after.
+//!
+//! Exactly on the singularity (axes 4 and 6 aligned) the pose fixes only the sum (or the
+//! difference) of the outer wrist angles; the IK takes joint 4 from the hint, so at that
+//! sample q4, q6 and their rates would be the hint's, not the path's — a wrong sample that
+//! the quadrature weighs by `h`, and Simpson's order drops to one. The path itself is
+//! smooth there, so the sample is rebuilt from the IK at `t ± δ`, where the wrist is not
+//! singular. With `q±`, `q̇±`, `q̈±` there:
+//!
+//! - `q ≈ (q₊ + q₋)/2 − δ (q̇₊ − q̇₋)/4` and `q̇ ≈ (q̇₊ + q̇₋)/2 − δ (q̈₊ − q̈₋)/4`, both with
+//!   errors `O(δ⁴)`; `q̈ ≈ (q̈₊ + q̈₋)/2`, error `O(δ²)`;
+//! - at the ends of the motion, Taylor from the one side inside it.
+//!
+//! The IK's outer wrist rates lose accuracy as the middle wrist angle ψ goes to zero (their
+//! rounding errors grow as `1/ψ`, the accelerations' as `1/ψ²`: ~1e-7 rad/s² at ψ = 6e-4
+//! on the welder), while the formulas' truncation errors grow with `δ`. So `δ` is chosen
+//! for `|ψ(t ± δ)| ≈` [`SIDE_ANGLE`], from the one-sided rate of ψ at the sample, and at
+//! most a hundredth of the motion: the rebuilt accelerations are then good to ~1e-6, the
+//! rates and values to ~1e-10 — on one sample, which the quadrature weighs by `h`.
+
+use super::pass::Solution;
+use crate::ik;
+use crate::motion::ToolMotion;
+use crate::{ArmModel, Jet};
+use std::vec::Vec;
+
+/// The middle wrist angle (rad) at `t ± δ` that fixes `δ`.
+pub const SIDE_ANGLE: f64 = 1e-3;
+
+/// The middle wrist angles of a branch and its twin closer than this (rad) are on the
+/// singularity (the IK uses the hint below ~1e-11; up to this, the rates are still poorly
+/// conditioned and the rebuilt sample is better).
+const ON_SINGULARITY: f64 = 1e-9;
+
+/// Whether the solutions of `branch` and its `twin` meet: the wrist is aligned.
+pub(super) fn on_singularity(out: &[Solution], branch: usize, twin: Option<usize>) -> bool {
+    let Some(tw) = twin else { return false };
+    match (out[branch], out[tw]) {
+        (Ok(a), Ok(b)) => {
+            let b5 = ik::unwrap_near(b[4].v, a[4].v);
+            (a[4].v - b5).abs() < ON_SINGULARITY
+        }
+        _ => false,
+    }
+}
+
+/// Every configuration's IK at `t − δ` and `t + δ` (a side outside the motion, or where the
+/// motion gives no finite pose, is missing).
+pub(super) struct Sides {
+    delta: f64,
+    minus: Option<Vec<Solution>>,
+    plus: Option<Vec<Solution>>,
+}
+
+impl Sides {
+    /// The IK at both sides of `t`, with the hints of the sample; `wrist_rate` is the
+    /// (one-sided) rate of the middle wrist angle at `t`.
+    pub(super) fn evaluate<M: ArmModel, P: ToolMotion>(
+        model: &M,
+        motion: &P,
+        t: f64,
+        wrist_rate: f64,
+        hints: &[[f64; 6]],
+    ) -> Sides {
+        let delta = (SIDE_ANGLE / wrist_rate.abs()).min(0.01 * motion.duration());
+        let side = |s: f64| {
+            let ts = t + s;
+            if !(0.0..=motion.duration()).contains(&ts) {
+                return None;
+            }
+            let pose = motion.pose(Jet::variable(ts)).ok()?;
+            if !pose.to_array().iter().all(|x| x.is_finite()) {
+                return None;
+            }
+            let placeholder = Err(ik::IkError::NotFinite);
+            let mut out = std::vec![placeholder; model.configuration_count()];
+            model.ik_all(&pose, hints, &mut out);
+            Some(out)
+        };
+        Sides {
+            delta,
+            minus: side(-delta),
+            plus: side(delta),
+        }
+    }
+
+    /// The sample of a path in `branch` (with wrist twin `twin`), rebuilt: its joints and the
+    /// branch it continues in. Before the sample the path was at `previous` (`None` at the
+    /// start, where it begins in `branch` at `at`'s values). `None` if a side's wrist is
+    /// itself (next to) singular — the path touches the singularity without crossing it —
+    /// or has no solution.
+    pub(super) fn rebuild(
+        &self,
+        branch: usize,
+        twin: Option<usize>,
+        previous: Option<&[f64; 6]>,
+        at: &[Jet; 6],
+    ) -> Option<([Jet; 6], usize)> {
+        let d = self.delta;
+        let solution = |side: &Option<Vec<Solution>>, b: usize, near: &[f64; 6]| {
+            let out = side.as_ref()?;
+            let other = if b == branch { twin } else { Some(branch) };
+            if on_singularity(out, b, other) {
+                return None;
+            }
+            ik::nearest(near, [out[b].ok()?])
+        };
+        let here = at.map(|x| x.v);
+        let minus = match &self.minus {
+            Some(_) => Some(solution(&self.minus, branch, previous.unwrap_or(&here))?),
+            None => None,
+        };
+        // the path goes on in whichever branch continues the side before it
+        let reference: [f64; 6] = match &minus {
+            Some(m) => core::array::from_fn(|i| m[i].v + 2.0 * d * m[i].d1),
+            None => here,
+        };
+        let plus = match &self.plus {
+            Some(_) if previous.is_none() => Some((solution(&self.plus, branch, &here)?, branch)),
+            Some(_) => {
+                let own = solution(&self.plus, branch, &reference);
+                let other =
+                    twin.and_then(|tw| solution(&self.plus, tw, &reference).map(|s| (s, tw)));
+                let gap = |s: &[Jet; 6]| {
+                    (0..6)
+                        .map(|i| (s[i].v - reference[i]).abs())
+                        .fold(0.0, f64::max)
+                };
+                match (own, other) {
+                    (Some(a), Some((b, tb))) => Some(if gap(&b) < gap(&a) {
+                        (b, tb)
+                    } else {
+                        (a, branch)
+                    }),
+                    (Some(a), None) => Some((a, branch)),
+                    (None, Some(b)) => Some(b),
+                    (None, None) => return None,
+                }
+            }
+            None => None,
+        };
+        let q: [Jet; 6] = match (&minus, &plus) {
+            (Some(m), Some((p, _))) => core::array::from_fn(|i| {
+                let (m, p) = (m[i], p[i]);
+                Jet::new(
+                    0.5 * (p.v + m.v) - 0.25 * d * (p.d1 - m.d1),
+                    0.5 * (p.d1 + m.d1) - 0.25 * d * (p.d2 - m.d2),
+                    0.5 * (p.d2 + m.d2),
+                )
+            }),
+            (Some(m), None) => core::array::from_fn(|i| {
+                let m = m[i];
+                Jet::new(m.v + d * m.d1 + 0.5 * d * d * m.d2, m.d1 + d * m.d2, m.d2)
+            }),
+            (None, Some((p, _))) => core::array::from_fn(|i| {
+                let p = p[i];
+                Jet::new(p.v - d * p.d1 + 0.5 * d * d * p.d2, p.d1 - d * p.d2, p.d2)
+            }),
+            (None, None) => return None,
+        };
+        let after = plus.map_or(branch, |(_, b)| b);
+        q.iter().all(|x| x.is_finite()).then_some((q, after))
+    }
+}
