@@ -73,11 +73,13 @@ fn a_path_through_the_wrist_singularity_stays_continuous_in_the_twin_branch() {
 fn leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time() {
     // With a spherical wrist the reach margins (shoulder, elbow, wrist) depend on the pose
     // alone, so they are the same for every configuration; what one configuration alone can
-    // leave is its joint ranges. Here, with q4 limited to ±190°, only back_lower_flip's q4
-    // passes −190°.
+    // leave is its joint ranges. Here, with q4 limited to [−190°, 175°], only
+    // back_lower_flip's q4 (from −178° down to −270°) passes −190°; a turn over, it would
+    // start at 182°, outside the range too. (The others fit, back_upper's 179°…182° a turn
+    // down.)
     let limited = interpret(&welder_text().replacen(
         r#"q4 = { range = ["deg(-270)", "deg(270)"] }"#,
-        r#"q4 = { range = ["deg(-190)", "deg(190)"] }"#,
+        r#"q4 = { range = ["deg(-190)", "deg(175)"] }"#,
         1,
     ));
     let (a, b) = (
@@ -353,4 +355,35 @@ fn nearing_the_shoulder_boundary_is_singular_at_the_shoulder() {
     let table = report::table(&c);
     assert!(table.contains("singular at the shoulder") && !table.contains("too fast"));
     assert!(!table.contains("NaN"));
+}
+
+#[test]
+fn a_joint_with_a_range_wider_than_a_turn_starts_on_the_turn_that_fits() {
+    // q4 (range ±270°) runs from −3.0 down to −5.5 rad: from the IK's start nearest zero,
+    // −3.0, the path leaves the range at −4.71; a turn over, from 3.28 to 0.78, it fits
+    let (a, b) = (
+        [0.4, -0.6, 1.2, -3.0, 0.8, -0.5],
+        [0.6, -0.4, 1.0, -5.5, 1.0, 0.2],
+    );
+    let turn = 2.0 * std::f64::consts::PI;
+    let options = Options {
+        keep_samples: true,
+        ..Options::default()
+    };
+    let c = compare(&welder::Model, &joint_motion(a, b, 2.0), &options);
+    let k = c
+        .configurations
+        .iter()
+        .find(|k| {
+            k.samples.as_ref().is_some_and(|s| {
+                (0..6).all(|i| (s.q[i] - a[i] - if i == 3 { turn } else { 0.0 }).abs() < 1e-9)
+            })
+        })
+        .unwrap_or_else(|| panic!("the law a turn over is followed:\n{}", report::table(&c)));
+    assert!(k.infeasible.is_none(), "{}", report::table(&c));
+    let s = k.samples.as_ref().unwrap();
+    let last = &s.q[6 * (s.len() - 1)..];
+    assert!((last[3] - (b[3] + turn)).abs() < 1e-9, "{last:?}");
+    // a range no wider than a turn is not tried a turn over: q2 (±180°) leaving it stays
+    // infeasible (`leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time`)
 }

@@ -59,6 +59,8 @@ mod pass;
 mod select;
 #[cfg(feature = "std")]
 mod singular;
+#[cfg(feature = "std")]
+mod track;
 
 #[cfg(feature = "std")]
 pub use outcome::{
@@ -66,9 +68,11 @@ pub use outcome::{
     sample_time,
 };
 #[cfg(feature = "std")]
-pub use pass::{JUMP_TOLERANCE, KINK_TOLERANCE, compare};
+pub use pass::compare;
 #[cfg(feature = "std")]
 pub use select::select;
+#[cfg(feature = "std")]
+pub use track::{JUMP_TOLERANCE, KINK_TOLERANCE};
 
 use core::fmt;
 

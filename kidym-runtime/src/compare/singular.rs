@@ -19,7 +19,7 @@
 //! most a hundredth of the motion: the rebuilt accelerations are then good to ~1e-6, the
 //! rates and values to ~1e-10 — on one sample, which the quadrature weighs by `h`.
 
-use super::pass::Solution;
+use super::track::Solution;
 use crate::ik;
 use crate::motion::ToolMotion;
 use crate::{ArmModel, Jet};

@@ -1,0 +1,412 @@
+//! One configuration followed along the motion: choosing its joints at each sample,
+//! the feasibility checks, and the running sums of its measures.
+
+use super::quadrature::simpson_factor;
+use super::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
+use crate::ik::{self, IkError};
+use crate::{ArmModel, Jet, Motor};
+use std::format;
+use std::string::ToString;
+use std::vec::Vec;
+
+/// The largest step (rad) of a joint between two samples that its rates leave unexplained,
+/// `|q_k − q_{k−1} − h (q̇_k + q̇_{k−1}) / 2|` (the trapezoid rule's error, `O(h³)` on a
+/// smooth path). A larger step means the path switched branches or swung through a
+/// near-singularity faster than the samples resolve; the configuration is then infeasible
+/// ([`Reason::Jump`]).
+pub const JUMP_TOLERANCE: f64 = 0.1;
+
+/// The largest change (rad/s) of a joint's rate between two samples that its accelerations
+/// leave unexplained, `|q̇_k − q̇_{k−1} − h (q̈_k + q̈_{k−1}) / 2|`, when it is also more than
+/// the accelerations account for (`h max |q̈|`). Such a change is a kink in the joint law —
+/// an impulsive drive moment the samples cannot see: the tool law has a corner, or the
+/// path touched a singular boundary (the arm stretched) between two samples and came back
+/// ([`Reason::Kink`]). On a smooth path the unexplained change is `O(h³)`, and below `h
+/// max |q̈|` once the samples resolve the motion at all.
+pub const KINK_TOLERANCE: f64 = 1e-4;
+
+/// The six joints of an arm with closed-form IK.
+pub(super) const DOF: usize = 6;
+
+pub(super) type Solution = Result<[Jet; DOF], IkError>;
+
+/// What stays fixed along the pass.
+pub(super) struct Context {
+    pub(super) n: usize,
+    pub(super) h: f64,
+    pub(super) twins: Vec<Option<usize>>,
+    pub(super) ranges: [Option<(f64, f64)>; DOF],
+    pub(super) max_rates: [Option<f64>; DOF],
+    pub(super) bounds: [Option<f64>; DOF],
+    pub(super) motors: Option<[Motor; DOF]>,
+    pub(super) keep: bool,
+}
+
+/// Running Simpson sums (in units of `h/3`) and peaks.
+#[derive(Default)]
+pub(super) struct Sums {
+    work: [f64; DOF],
+    drawn: f64,
+    absolute: f64,
+    electrical: f64,
+    dissipated: f64,
+    external: f64,
+    peak_drive: [f64; DOF],
+    peak_rate: [f64; DOF],
+    energies: [f64; 4], // T start, Π start, T end, Π end
+}
+
+/// One configuration being followed.
+pub(super) struct Track {
+    pub(super) config: usize,
+    /// The IK branch its path is in now (itself, or its wrist twin after a crossing).
+    pub(super) branch: usize,
+    pub(super) prev: [f64; DOF],
+    pub(super) prev_rate: [f64; DOF],
+    pub(super) prev_acc: [f64; DOF],
+    pub(super) failed: Option<Infeasibility>,
+    pub(super) crossings: Vec<Crossing>,
+    pub(super) sums: Sums,
+    pub(super) samples: Option<Samples>,
+    /// Its joints at the first sample, once it passed.
+    pub(super) start: Option<[f64; DOF]>,
+    /// Whether starting another turn over was tried and did not get further.
+    pub(super) turns_tried: bool,
+}
+
+/// The largest joint distance between `q` and `prev`.
+#[inline]
+fn distance(q: &[Jet; DOF], prev: &[f64; DOF]) -> f64 {
+    (0..DOF)
+        .map(|i| (q[i].v - prev[i]).abs())
+        .fold(0.0, f64::max)
+}
+
+impl Track {
+    /// Configuration `config` at the start, keeping its samples (`n` of them) if `keep`.
+    pub(super) fn new(config: usize, n: usize, keep: bool) -> Track {
+        Track {
+            config,
+            branch: config,
+            prev: [0.0; DOF],
+            prev_rate: [0.0; DOF],
+            prev_acc: [0.0; DOF],
+            failed: None,
+            crossings: Vec::new(),
+            sums: Sums::default(),
+            samples: keep.then(|| Samples {
+                dof: DOF,
+                q: Vec::with_capacity(n * DOF),
+                qd: Vec::with_capacity(n * DOF),
+                qdd: Vec::with_capacity(n * DOF),
+                drive: Vec::with_capacity(n * DOF),
+            }),
+            start: None,
+            turns_tried: false,
+        }
+    }
+
+    /// Where to start again if the path left a range wider than a turn: its first joints
+    /// with that joint a turn over, toward the range's other side — if that start lies in
+    /// the range too.
+    pub(super) fn other_turn<M: ArmModel>(&self, model: &M) -> Option<[f64; DOF]> {
+        const TURN: f64 = 2.0 * core::f64::consts::PI;
+        let Some(Infeasibility {
+            reason:
+                Reason::Range {
+                    coordinate,
+                    value,
+                    range: (lo, hi),
+                },
+            ..
+        }) = &self.failed
+        else {
+            return None;
+        };
+        if self.turns_tried || hi - lo <= TURN {
+            return None;
+        }
+        let i = (0..DOF).find(|&i| model.coordinate_name(i) == coordinate)?;
+        let mut s = self.start?;
+        s[i] += if value < lo { TURN } else { -TURN };
+        (*lo <= s[i] && s[i] <= *hi).then_some(s)
+    }
+
+    /// Whether this run of a configuration got further than `other`: feasible, or failing
+    /// later.
+    pub(super) fn further_than(&self, other: &Track) -> bool {
+        match (&self.failed, &other.failed) {
+            (None, Some(_)) => true,
+            (Some(a), Some(b)) => a.time > b.time,
+            _ => false,
+        }
+    }
+
+    pub(super) fn fail(&mut self, time: f64, reason: Reason) {
+        if self.failed.is_none() {
+            self.failed = Some(Infeasibility { time, reason });
+        }
+    }
+
+    /// The joint vector of this sample: its branch's solution or its twin's, whichever is
+    /// nearer the previous sample (unwrapped toward it), and the branch it came from.
+    pub(super) fn choose(
+        &self,
+        cx: &Context,
+        k: usize,
+        out: &[Solution],
+    ) -> Result<([Jet; DOF], usize), Reason> {
+        let own = out[self.branch];
+        if k == 0 {
+            return own.map(|q| (q, self.branch)).map_err(Reason::Ik);
+        }
+        let near = |s: &Solution| s.ok().and_then(|s| ik::nearest(&self.prev, [s]));
+        let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
+        match (near(&own), twin, own) {
+            (Some(a), Some((b, tb)), _) => {
+                let (da, db) = (distance(&a, &self.prev), distance(&b, &self.prev));
+                if (a[4].v - b[4].v).abs() < 1e-9 {
+                    // Exactly on the wrist singularity both branches have the middle wrist
+                    // angle of the alignment; its rate there is one-sided, +ψ̇ in one branch
+                    // and −ψ̇ in the other. The path goes on in the branch whose rate
+                    // continues its own (the values of the free wrist angles are this
+                    // branch's, kept by its hint).
+                    let r = self.prev_rate[4];
+                    if (b[4].d1 - a[4].d1).abs() > 1e-9 && (b[4].d1 - r).abs() < (a[4].d1 - r).abs()
+                    {
+                        let mut q = a;
+                        q[4] = Jet::new(a[4].v, b[4].d1, b[4].d2);
+                        return Ok((q, tb));
+                    }
+                    return Ok((a, self.branch));
+                }
+                if db < da {
+                    Ok((b, tb))
+                } else {
+                    Ok((a, self.branch))
+                }
+            }
+            (Some(a), _, _) => Ok((a, self.branch)),
+            // the own branch fails: the twin only if the path continues into it
+            (None, Some((b, tb)), Err(e)) => {
+                if self.unexplained(cx, &b).1 > JUMP_TOLERANCE {
+                    Err(Reason::Ik(e))
+                } else {
+                    Ok((b, tb))
+                }
+            }
+            (None, _, Err(e)) => Err(Reason::Ik(e)),
+            (None, _, Ok(_)) => Err(Reason::NotFinite {
+                quantity: "joint vector".to_string(),
+            }),
+        }
+    }
+
+    /// The coordinate whose step from the previous sample its rates explain least, and that
+    /// unexplained step.
+    #[inline]
+    fn unexplained(&self, cx: &Context, q: &[Jet; DOF]) -> (usize, f64) {
+        let mut worst = (0, 0.0);
+        for (i, ((x, p), r)) in q.iter().zip(&self.prev).zip(&self.prev_rate).enumerate() {
+            let d = (x.v - p - 0.5 * cx.h * (x.d1 + r)).abs();
+            if d > worst.1 {
+                worst = (i, d);
+            }
+        }
+        worst
+    }
+
+    /// The coordinate whose rate change from the previous sample its accelerations explain
+    /// least, that unexplained change, and the change the accelerations account for.
+    #[inline]
+    fn unexplained_rate(&self, cx: &Context, q: &[Jet; DOF]) -> (usize, f64, f64) {
+        let mut worst = (0, 0.0, 0.0);
+        for (i, ((x, &r), &a)) in q
+            .iter()
+            .zip(&self.prev_rate)
+            .zip(&self.prev_acc)
+            .enumerate()
+        {
+            let d = (x.d1 - r - 0.5 * cx.h * (x.d2 + a)).abs();
+            let explained = cx.h * x.d2.abs().max(a.abs());
+            if d > explained && d > worst.1 {
+                worst = (i, d, explained);
+            }
+        }
+        worst
+    }
+
+    /// Sample `k` at time `t`, the joints `q` in IK branch `branch`: checks, dynamics,
+    /// accumulation.
+    pub(super) fn step<M: ArmModel>(
+        &mut self,
+        model: &M,
+        cx: &Context,
+        k: usize,
+        t: f64,
+        q: [Jet; DOF],
+        branch: usize,
+    ) -> Result<(), Reason> {
+        let name = |i: usize| model.coordinate_name(i).to_string();
+        let qv = q.map(|x| x.v);
+        let qd = q.map(|x| x.d1);
+        let qdd = q.map(|x| x.d2);
+        if let Some(i) = q.iter().position(|x| !x.is_finite()) {
+            return Err(Reason::NotFinite {
+                quantity: format!("joint value, rate or acceleration of {}", name(i)),
+            });
+        }
+        if k > 0 {
+            let (i, by) = self.unexplained(cx, &q);
+            if by > JUMP_TOLERANCE {
+                return Err(Reason::Jump {
+                    coordinate: name(i),
+                    by,
+                });
+            }
+            let (i, by, _) = self.unexplained_rate(cx, &q);
+            if by > KINK_TOLERANCE {
+                return Err(Reason::Kink {
+                    coordinate: name(i),
+                    change: qd[i] - self.prev_rate[i],
+                    by,
+                });
+            }
+        }
+        for (i, (&value, &rate)) in qv.iter().zip(&qd).enumerate() {
+            if let Some((lo, hi)) = cx.ranges[i]
+                && !(lo <= value && value <= hi)
+            {
+                return Err(Reason::Range {
+                    coordinate: name(i),
+                    value,
+                    range: (lo, hi),
+                });
+            }
+            if let Some(limit) = cx.max_rates[i]
+                && rate.abs() > limit
+            {
+                return Err(Reason::Rate {
+                    coordinate: name(i),
+                    rate,
+                    limit,
+                });
+            }
+        }
+        let mut m = [0.0; DOF];
+        model.inverse_dynamics(t, &qv, &qd, &qdd, &mut m);
+        for (i, &value) in m.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(Reason::NotFinite {
+                    quantity: format!("drive value {}", model.drive_name(i)),
+                });
+            }
+            if let Some(bound) = cx.bounds[i]
+                && value.abs() > bound
+            {
+                return Err(Reason::Drive {
+                    drive: model.drive_name(i).to_string(),
+                    value,
+                    bound,
+                });
+            }
+        }
+        let dissipated = model.dissipated_power(&qv, &qd);
+        let external = model.external_power(t, &qv, &qd);
+        if !dissipated.is_finite() || !external.is_finite() {
+            return Err(Reason::NotFinite {
+                quantity: "dissipated or external power".to_string(),
+            });
+        }
+        let first_or_last = k == 0 || k + 1 == cx.n;
+        let energies = if first_or_last {
+            let e = [model.kinetic_energy(&qv, &qd), model.potential_energy(&qv)];
+            if !e[0].is_finite() || !e[1].is_finite() {
+                return Err(Reason::NotFinite {
+                    quantity: "kinetic or potential energy".to_string(),
+                });
+            }
+            e
+        } else {
+            [0.0; 2]
+        };
+        // every check passed: accumulate
+        let f = simpson_factor(k, cx.n);
+        let s = &mut self.sums;
+        let (mut drawn, mut absolute, mut electrical) = (0.0, 0.0, 0.0);
+        for i in 0..DOF {
+            let p = m[i] * qd[i];
+            s.work[i] += f * p;
+            drawn += p.max(0.0);
+            absolute += p.abs();
+            if let Some(motors) = &cx.motors {
+                let mo = motors[i];
+                let current = m[i] / (mo.ratio * mo.torque_constant);
+                electrical += (p + mo.resistance * current * current).max(0.0);
+            }
+            s.peak_drive[i] = s.peak_drive[i].max(m[i].abs());
+            s.peak_rate[i] = s.peak_rate[i].max(qd[i].abs());
+        }
+        s.drawn += f * drawn;
+        s.absolute += f * absolute;
+        s.electrical += f * electrical;
+        s.dissipated += f * dissipated;
+        s.external += f * external;
+        if k == 0 {
+            s.energies[..2].copy_from_slice(&energies);
+        }
+        if k + 1 == cx.n {
+            s.energies[2..].copy_from_slice(&energies);
+        }
+        if let Some(sm) = &mut self.samples {
+            sm.q.extend_from_slice(&qv);
+            sm.qd.extend_from_slice(&qd);
+            sm.qdd.extend_from_slice(&qdd);
+            sm.drive.extend_from_slice(&m);
+        }
+        if branch != self.branch {
+            self.crossings.push(Crossing { time: t, branch });
+            self.branch = branch;
+        }
+        self.prev = qv;
+        self.prev_rate = qd;
+        self.prev_acc = qdd;
+        if k == 0 {
+            self.start = Some(qv);
+        }
+        Ok(())
+    }
+
+    pub(super) fn finish<M: ArmModel>(self, model: &M, cx: &Context) -> Configuration {
+        let w = cx.h / 3.0;
+        let s = &self.sums;
+        let feasible = self.failed.is_none();
+        let measures = feasible.then(|| {
+            let work: Vec<f64> = s.work.iter().map(|x| x * w).collect();
+            Measures {
+                total_work: work.iter().sum(),
+                work,
+                energy_drawn: s.drawn * w,
+                energy_absolute: s.absolute * w,
+                electrical: cx.motors.map(|_| s.electrical * w),
+                peak_drive: s.peak_drive.to_vec(),
+                peak_rate: s.peak_rate.to_vec(),
+                kinetic_start: s.energies[0],
+                potential_start: s.energies[1],
+                kinetic_end: s.energies[2],
+                potential_end: s.energies[3],
+                dissipated: s.dissipated * w,
+                external: s.external * w,
+            }
+        });
+        Configuration {
+            index: self.config,
+            name: model.configuration_name(self.config).to_string(),
+            infeasible: self.failed,
+            measures,
+            crossings: self.crossings,
+            // an infeasible configuration keeps its laws up to the sample before it failed
+            samples: self.samples,
+        }
+    }
+}
