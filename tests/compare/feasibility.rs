@@ -387,3 +387,30 @@ fn a_joint_with_a_range_wider_than_a_turn_starts_on_the_turn_that_fits() {
     // a range no wider than a turn is not tried a turn over: q2 (±180°) leaving it stays
     // infeasible (`leaving_the_ranges_marks_just_that_configuration_infeasible_with_the_time`)
 }
+
+#[test]
+fn sums_that_overflow_make_the_configuration_infeasible_not_infinite() {
+    // an absurd upper-arm mass: every sample is finite, the work sums are not
+    let heavy = interpret(&welder_text().replacen("mass = 17.4", "mass = 1e306", 1));
+    let options = Options {
+        configurations: Some(vec![0]),
+        ..Options::default()
+    };
+    let c = compare(&heavy, &heavy.motion("spiral").unwrap(), &options);
+    let k = &c.configurations[0];
+    assert!(k.measures.is_none(), "{}", report::table(&c));
+    let why = k.infeasible.as_ref().unwrap();
+    assert!(
+        matches!(&why.reason, Reason::NotFinite { quantity } if quantity.contains("overflows")),
+        "{why}"
+    );
+    assert_eq!(c.selection, Selection::NoneFeasible);
+    let table = report::table(&c);
+    let bad = |w: &str| {
+        matches!(
+            w.trim_matches(|c| c == '(' || c == ')'),
+            "inf" | "-inf" | "NaN"
+        )
+    };
+    assert!(!table.split_whitespace().any(bad), "{table}");
+}

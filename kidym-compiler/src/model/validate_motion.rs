@@ -12,6 +12,8 @@ impl Ctx<'_> {
     /// The motions of the file.
     pub(crate) fn motions(&mut self, raw: &RawFile, model: &Model) -> Vec<Motion> {
         let mut out: Vec<Motion> = Vec::new();
+        // every name met, also of motions with errors, so a second one is reported
+        let mut seen: Vec<&str> = Vec::new();
         for m in &raw.motions {
             let head = m.span();
             let m = m.get_ref();
@@ -27,7 +29,7 @@ impl Ctx<'_> {
                 );
                 continue;
             }
-            if out.iter().any(|o| &o.name == name) {
+            if seen.contains(&name.as_str()) {
                 self.error(
                     Diagnostic::new(format!("two motions are named `{name}`"), m.name.span())
                         .label("second motion of this name")
@@ -35,6 +37,7 @@ impl Ctx<'_> {
                 );
                 continue;
             }
+            seen.push(name);
             if model.ik.is_none() {
                 self.error(Diagnostic::new(format!("motion `{name}` needs [ik]"), m.name.span()).label("a motion moves the IK tool").help("add [ik] with solver = \"spherical-wrist\" and tool = the body the motion moves"));
                 continue;
@@ -54,8 +57,10 @@ impl Ctx<'_> {
         model: &Model,
     ) -> Option<Motion> {
         let name = m.name.get_ref();
-        let duration = self.number(&m.duration, "duration")?;
-        if duration <= 0.0 {
+        // a bad duration does not stop the checks of the laws
+        let duration = self.number(&m.duration, "duration");
+        let duration_ok = duration.is_some_and(|d| d > 0.0);
+        if let Some(duration) = duration.filter(|d| *d <= 0.0) {
             self.error(
                 Diagnostic::new(
                     format!("motion `{name}` lasts {duration} s"),
@@ -64,7 +69,6 @@ impl Ctx<'_> {
                 .label("not positive")
                 .help("a duration is a positive number of seconds"),
             );
-            return None;
         }
         // helpers: each may use t, the parameters and the helpers before it
         for (k, v) in &m.helpers {
@@ -100,9 +104,12 @@ impl Ctx<'_> {
             .map(|p| p.span())
             .or(m.pose.as_ref().map(|p| p.span()))
             .unwrap_or_default();
+        if !duration_ok {
+            return None;
+        }
         Some(Motion {
             name: name.clone(),
-            duration,
+            duration: duration?,
             law,
             span,
         })

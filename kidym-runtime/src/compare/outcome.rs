@@ -148,6 +148,30 @@ pub struct Measures {
 }
 
 impl Measures {
+    /// Whether every number is finite (they are, unless the model's values are so large
+    /// that the sums overflow).
+    pub fn all_finite(&self) -> bool {
+        let scalars = [
+            self.total_work,
+            self.energy_drawn,
+            self.energy_absolute,
+            self.electrical.unwrap_or(0.0),
+            self.kinetic_start,
+            self.kinetic_end,
+            self.potential_start,
+            self.potential_end,
+            self.dissipated,
+            self.external,
+            self.balance_residual(),
+        ];
+        scalars
+            .iter()
+            .chain(&self.work)
+            .chain(&self.peak_drive)
+            .chain(&self.peak_rate)
+            .all(|x| x.is_finite())
+    }
+
     /// `total_work + external − (ΔT + ΔΠ + dissipated)`, J: zero by the work–energy
     /// theorem, up to the quadrature error.
     pub fn balance_residual(&self) -> f64 {

@@ -79,6 +79,7 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         bounds: core::array::from_fn(|i| model.drive_bound(i)),
         motors: all_motors(&motors),
         keep: options.keep_samples,
+        duration,
     };
     let starts = std::vec![[0.0; DOF]; followed.len()];
     let mut tracks = follow(model, motion, &cx, &followed, &starts, options.progress);

@@ -40,6 +40,7 @@ pub(super) struct Context {
     pub(super) bounds: [Option<f64>; DOF],
     pub(super) motors: Option<[Motor; DOF]>,
     pub(super) keep: bool,
+    pub(super) duration: f64,
 }
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
@@ -377,11 +378,11 @@ impl Track {
         Ok(())
     }
 
-    pub(super) fn finish<M: ArmModel>(self, model: &M, cx: &Context) -> Configuration {
+    pub(super) fn finish<M: ArmModel>(mut self, model: &M, cx: &Context) -> Configuration {
         let w = cx.h / 3.0;
         let s = &self.sums;
         let feasible = self.failed.is_none();
-        let measures = feasible.then(|| {
+        let mut measures = feasible.then(|| {
             let work: Vec<f64> = s.work.iter().map(|x| x * w).collect();
             Measures {
                 total_work: work.iter().sum(),
@@ -399,6 +400,18 @@ impl Track {
                 external: s.external * w,
             }
         });
+        // finite samples whose sums overflow (absurd model values): no numbers, and why
+        if let Some(m) = &measures
+            && !m.all_finite()
+        {
+            measures = None;
+            self.failed = Some(Infeasibility {
+                time: cx.duration,
+                reason: Reason::NotFinite {
+                    quantity: "sum over the motion (a work or energy overflows)".to_string(),
+                },
+            });
+        }
         Configuration {
             index: self.config,
             name: model.configuration_name(self.config).to_string(),
