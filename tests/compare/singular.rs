@@ -198,3 +198,75 @@ fn a_motion_without_a_finite_pose_is_reported_as_such() {
         );
     }
 }
+
+#[test]
+fn a_motion_from_the_straight_wrist_without_the_twin_configurations() {
+    // The model without the wrist-flipped configurations: a branch alone on the
+    // singularity (the IK takes q4 from the hint) is rebuilt too, from the side inside the
+    // motion (at δ and 2δ, Richardson). q5 leaves the straight wrist at ±0.3 rad/s while
+    // the other joints follow a rest-to-rest law.
+    let kept: String = welder_text()
+        .lines()
+        .filter(|l| !l.contains("wrist = \"flip\""))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let model = interpret(&kept);
+    assert_eq!(model.configuration_count(), 4);
+    let duration = 2.0;
+    let (a, b) = (
+        [0.2, -0.6, 1.0, 0.4, 0.0, -0.2],
+        [0.3, -0.5, 1.1, 0.9, 0.0, 0.4],
+    );
+    let mut followed = 0;
+    for rate in [0.3, -0.3] {
+        let joints = move |t: Jet| {
+            let mut q = law(a, b, duration, t);
+            q[4] = t * rate;
+            q
+        };
+        let motion = FnMotion::new(duration, move |t: Jet| {
+            welder::forward_kinematics(&joints(t))
+        });
+        let options = Options {
+            keep_samples: true,
+            ..Options::default()
+        };
+        let c = compare(&model, &motion, &options);
+        let end = joints(Jet::variable(duration));
+        let matches = |s: &kidym::runtime::compare::Samples| {
+            let last = &s.q[6 * (s.len() - 1)..];
+            s.len() == c.samples && (0..6).all(|i| angle(last[i] - end[i].v).abs() < 1e-9)
+        };
+        // the law itself, or its wrist twin if its own branch is one of those left out
+        let Some(k) = c
+            .configurations
+            .iter()
+            .find(|k| k.samples.as_ref().is_some_and(matches))
+        else {
+            continue;
+        };
+        followed += 1;
+        assert!(k.infeasible.is_none(), "{}", report::table(&c));
+        let s = k.samples.as_ref().unwrap();
+        let q = joints(Jet::variable(0.0));
+        for (i, x) in q.iter().enumerate() {
+            assert!(
+                angle(s.q[i] - x.v).abs() < 1e-9,
+                "q{} at t = 0: {}",
+                i + 1,
+                s.q[i]
+            );
+            // one-sided: rates to O(δ³) with δ = 3.3e-3 s (1.8e-7 rad/s measured for q4)
+            assert!(
+                (s.qd[i] - x.d1).abs() < 1e-6,
+                "q{} rate at t = 0: {}",
+                i + 1,
+                s.qd[i]
+            );
+        }
+    }
+    assert_eq!(
+        followed, 1,
+        "the law is in exactly one of the kept branches"
+    );
+}

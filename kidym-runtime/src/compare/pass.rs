@@ -219,7 +219,7 @@ fn follow<M: ArmModel, P: ToolMotion>(
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
             let chosen = tr.choose(cx, k, &out).map(|(q, branch)| {
                 let twin = cx.twins[tr.branch];
-                if !singular::on_singularity(&out, tr.branch, twin) {
+                if !singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) {
                     return (q, branch);
                 }
                 let s =

@@ -10,7 +10,8 @@
 //!
 //! - `q ≈ (q₊ + q₋)/2 − δ (q̇₊ − q̇₋)/4` and `q̇ ≈ (q̇₊ + q̇₋)/2 − δ (q̈₊ − q̈₋)/4`, both with
 //!   errors `O(δ⁴)`; `q̈ ≈ (q̈₊ + q̈₋)/2`, error `O(δ²)`;
-//! - at the ends of the motion, Taylor from the one side inside it.
+//! - at the ends of the motion, Taylor from the one side inside it, at `δ` and `2δ`, with
+//!   Richardson's extrapolation (errors `O(δ⁴)`, `O(δ³)`, `O(δ²)`).
 //!
 //! The IK's outer wrist rates lose accuracy as the middle wrist angle ψ goes to zero (their
 //! rounding errors grow as `1/ψ`, the accelerations' as `1/ψ²`: ~1e-7 rad/s² at ψ = 6e-4
@@ -33,13 +34,26 @@ pub const SIDE_ANGLE: f64 = 1e-3;
 /// conditioned and the rebuilt sample is better).
 const ON_SINGULARITY: f64 = 1e-9;
 
-/// Whether the solutions of `branch` and its `twin` meet: the wrist is aligned.
-pub(super) fn on_singularity(out: &[Solution], branch: usize, twin: Option<usize>) -> bool {
-    let Some(tw) = twin else { return false };
-    match (out[branch], out[tw]) {
-        (Ok(a), Ok(b)) => {
+/// Whether `branch`'s solution is on the wrist singularity: it meets its `twin`'s (the
+/// wrist is aligned), or — for a branch whose twin the model does not have — its joint 4
+/// is the `hint`'s, standing still: the IK took the free angle from the hint. (A regular
+/// sample mistaken for one on the singularity is rebuilt just as well, to ~1e-10.)
+pub(super) fn on_singularity(
+    out: &[Solution],
+    branch: usize,
+    twin: Option<usize>,
+    hint: &[f64; 6],
+) -> bool {
+    match (out[branch], twin.map(|tw| out[tw])) {
+        (Ok(a), Some(Ok(b))) => {
             let b5 = ik::unwrap_near(b[4].v, a[4].v);
             (a[4].v - b5).abs() < ON_SINGULARITY
+        }
+        (Ok(a), None) => {
+            let q4 = a[3];
+            q4.d1 == 0.0
+                && q4.d2 == 0.0
+                && (ik::unwrap_near(q4.v, hint[3]) - hint[3]).abs() < ON_SINGULARITY
         }
         _ => false,
     }
@@ -49,8 +63,12 @@ pub(super) fn on_singularity(out: &[Solution], branch: usize, twin: Option<usize
 /// motion gives no finite pose, is missing).
 pub(super) struct Sides {
     delta: f64,
+    hints: Vec<[f64; 6]>,
     minus: Option<Vec<Solution>>,
     plus: Option<Vec<Solution>>,
+    /// At `t ∓ 2δ`, where the other side is missing (the ends of the motion): a second
+    /// point for Richardson extrapolation of the one-sided formulas.
+    further: Option<Vec<Solution>>,
 }
 
 impl Sides {
@@ -78,10 +96,18 @@ impl Sides {
             model.ik_all(&pose, hints, &mut out);
             Some(out)
         };
+        let (minus, plus) = (side(-delta), side(delta));
+        let further = match (&minus, &plus) {
+            (None, Some(_)) => side(2.0 * delta),
+            (Some(_), None) => side(-2.0 * delta),
+            _ => None,
+        };
         Sides {
             delta,
-            minus: side(-delta),
-            plus: side(delta),
+            hints: hints.to_vec(),
+            minus,
+            plus,
+            further,
         }
     }
 
@@ -101,7 +127,7 @@ impl Sides {
         let solution = |side: &Option<Vec<Solution>>, b: usize, near: &[f64; 6]| {
             let out = side.as_ref()?;
             let other = if b == branch { twin } else { Some(branch) };
-            if on_singularity(out, b, other) {
+            if on_singularity(out, b, other, &self.hints[b]) {
                 return None;
             }
             ik::nearest(near, [out[b].ok()?])
@@ -149,17 +175,39 @@ impl Sides {
                     0.5 * (p.d2 + m.d2),
                 )
             }),
-            (Some(m), None) => core::array::from_fn(|i| {
-                let m = m[i];
-                Jet::new(m.v + d * m.d1 + 0.5 * d * d * m.d2, m.d1 + d * m.d2, m.d2)
-            }),
-            (None, Some((p, _))) => core::array::from_fn(|i| {
-                let p = p[i];
-                Jet::new(p.v - d * p.d1 + 0.5 * d * d * p.d2, p.d1 - d * p.d2, p.d2)
-            }),
+            (Some(m), None) => {
+                let far = solution(&self.further, branch, &m.map(|x| x.v));
+                one_sided(m, far.as_ref(), d)
+            }
+            (None, Some((p, _))) => {
+                let far = solution(&self.further, branch, &p.map(|x| x.v));
+                one_sided(p, far.as_ref(), -d)
+            }
             (None, None) => return None,
         };
         let after = plus.map_or(branch, |(_, b)| b);
         q.iter().all(|x| x.is_finite()).then_some((q, after))
     }
+}
+
+/// The joints at `t` from the side `s` at `t − d` (so `d < 0` for a side after `t`) by
+/// Taylor's formula — errors `O(d³)`, `O(d²)`, `O(d)` for values, rates, accelerations —
+/// and, with the side `far` at `t − 2d`, Richardson's extrapolation of the two, which gains
+/// an order in each.
+fn one_sided(s: &[Jet; 6], far: Option<&[Jet; 6]>, d: f64) -> [Jet; 6] {
+    let taylor = |x: Jet, d: f64| (x.v + d * x.d1 + 0.5 * d * d * x.d2, x.d1 + d * x.d2, x.d2);
+    core::array::from_fn(|i| {
+        let near = taylor(s[i], d);
+        match far {
+            Some(f) => {
+                let far = taylor(f[i], 2.0 * d);
+                Jet::new(
+                    (8.0 * near.0 - far.0) / 7.0,
+                    (4.0 * near.1 - far.1) / 3.0,
+                    2.0 * near.2 - far.2,
+                )
+            }
+            None => Jet::new(near.0, near.1, near.2),
+        }
+    })
 }
