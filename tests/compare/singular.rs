@@ -270,3 +270,68 @@ fn a_motion_from_the_straight_wrist_without_the_twin_configurations() {
         "the law is in exactly one of the kept branches"
     );
 }
+
+#[test]
+fn a_sample_next_to_the_wrist_singularity_is_rebuilt_too() {
+    // q5 = 2e-9 rad at the middle sample (not 0): the IK's outer wrist rates there are
+    // ill-conditioned (beyond 1e3 rad/s) and it reports the wrist singular; the path goes
+    // through and the sample is rebuilt from both sides like one on the singularity
+    let (a, b) = (
+        [0.2, -0.6, 1.0, 0.4, 0.3, -0.2],
+        [0.3, -0.5, 1.1, 0.9, -0.3, 0.4],
+    );
+    let duration = 2.0;
+    let joints = move |t: Jet| {
+        let mut q = law(a, b, duration, t);
+        q[4] = q[4] + 2e-9;
+        q
+    };
+    let motion = FnMotion::new(duration, move |t: Jet| {
+        welder::forward_kinematics(&joints(t))
+    });
+    let middle = welder::ik_all(&motion.pose_jet(Jet::variable(1.0)), &[[0.0; 6]; 8]);
+    assert!(
+        middle.iter().any(|r| matches!(
+            r,
+            Err(IkError::Singular {
+                boundary: Boundary::Wrist,
+                ..
+            })
+        )),
+        "{middle:?}"
+    );
+    let options = Options {
+        keep_samples: true,
+        ..Options::default()
+    };
+    let c = compare(&welder::Model, &motion, &options);
+    let k = c
+        .configurations
+        .iter()
+        .find(|k| {
+            k.samples
+                .as_ref()
+                .is_some_and(|s| (0..6).all(|i| angle(s.q[i] - a[i]).abs() < 1e-8))
+        })
+        .unwrap_or_else(|| {
+            panic!(
+                "the law's configuration is feasible:\n{}",
+                report::table(&c)
+            )
+        });
+    assert!(k.infeasible.is_none(), "{}", report::table(&c));
+    assert_eq!(k.crossings.len(), 1, "{:?}", k.crossings);
+    let s = k.samples.as_ref().unwrap();
+    let mut worst = [0.0_f64; 2];
+    for j in 0..s.len() {
+        let q = joints(Jet::variable(c.time(j)));
+        for (i, x) in q.iter().enumerate() {
+            worst[0] = worst[0].max(angle(s.q[6 * j + i] - x.v).abs());
+            worst[1] = worst[1].max((s.qd[6 * j + i] - x.d1).abs());
+        }
+    }
+    assert!(
+        worst[0] < 1e-9 && worst[1] < 1e-7,
+        "joint laws off by {worst:?}"
+    );
+}

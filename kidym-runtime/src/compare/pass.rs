@@ -4,7 +4,7 @@ use super::outcome::sample_time;
 use super::singular::{self, Sides};
 use super::track::{Context, DOF, Solution, Track};
 use super::{Comparison, Configuration, Criterion, Options, Reason, select};
-use crate::ik::IkError;
+use crate::ik::{Boundary, IkError};
 use crate::motion::ToolMotion;
 use crate::{ArmModel, Jet, Motor};
 use std::format;
@@ -228,6 +228,24 @@ fn follow<M: ArmModel, P: ToolMotion>(
                 s.rebuild(tr.branch, twin, previous, &q)
                     .unwrap_or((q, branch))
             });
+            // Next to (not on) the singularity, |q5| ≲ 1e-7, the IK's outer wrist rates are
+            // ill-conditioned and it reports the wrist singular: rebuilt the same way.
+            let chosen = match chosen {
+                Err(
+                    e @ Reason::Ik(IkError::Singular {
+                        boundary: Boundary::Wrist,
+                        ..
+                    }),
+                ) if k > 0 => {
+                    let s = sides.get_or_insert_with(|| {
+                        Sides::evaluate(model, motion, t, tr.prev_rate[4], &hints)
+                    });
+                    let at = tr.prev.map(Jet::constant);
+                    s.rebuild(tr.branch, cx.twins[tr.branch], Some(&tr.prev), &at)
+                        .ok_or(e)
+                }
+                other => other,
+            };
             if let Err(reason) = chosen.and_then(|(q, b)| tr.step(model, cx, k, t, q, b)) {
                 tr.fail(t, reason);
             }
