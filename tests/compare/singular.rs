@@ -27,6 +27,22 @@ fn angle(d: f64) -> f64 {
     (d + PI).rem_euclid(2.0 * PI) - PI
 }
 
+/// The configuration whose first sample is the joint vector `a` (to `tol`, modulo turns).
+fn starting_at<'c>(
+    c: &'c Comparison,
+    a: &[f64; 6],
+    tol: f64,
+) -> &'c kidym::runtime::compare::Configuration {
+    c.configurations
+        .iter()
+        .find(|k| {
+            k.samples
+                .as_ref()
+                .is_some_and(|s| (0..6).all(|i| angle(s.q[i] - a[i]).abs() < tol))
+        })
+        .unwrap_or_else(|| panic!("the law's configuration is feasible:\n{}", report::table(c)))
+}
+
 #[test]
 fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws_and_the_work_exact() {
     // q5 = 0.3 − 0.6 s crosses zero at the middle sample while q4 and q6 turn; on the
@@ -42,20 +58,7 @@ fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws_and_the_work_exact() {
         ..Options::default()
     };
     let c = compare(&welder::Model, &joint_motion(a, b, duration), &options);
-    let k = c
-        .configurations
-        .iter()
-        .find(|k| {
-            k.samples
-                .as_ref()
-                .is_some_and(|s| (0..6).all(|i| angle(s.q[i] - a[i]).abs() < 1e-9))
-        })
-        .unwrap_or_else(|| {
-            panic!(
-                "the law's configuration is feasible:\n{}",
-                report::table(&c)
-            )
-        });
+    let k = starting_at(&c, &a, 1e-9);
     assert_eq!(k.crossings.len(), 1, "{:?}", k.crossings);
     assert_eq!(k.crossings[0].time, 1.0);
     let s = k.samples.as_ref().unwrap();
@@ -305,20 +308,7 @@ fn a_sample_next_to_the_wrist_singularity_is_rebuilt_too() {
         ..Options::default()
     };
     let c = compare(&welder::Model, &motion, &options);
-    let k = c
-        .configurations
-        .iter()
-        .find(|k| {
-            k.samples
-                .as_ref()
-                .is_some_and(|s| (0..6).all(|i| angle(s.q[i] - a[i]).abs() < 1e-8))
-        })
-        .unwrap_or_else(|| {
-            panic!(
-                "the law's configuration is feasible:\n{}",
-                report::table(&c)
-            )
-        });
+    let k = starting_at(&c, &a, 1e-8);
     assert!(k.infeasible.is_none(), "{}", report::table(&c));
     assert_eq!(k.crossings.len(), 1, "{:?}", k.crossings);
     let s = k.samples.as_ref().unwrap();
