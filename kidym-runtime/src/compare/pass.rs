@@ -214,37 +214,38 @@ fn follow<M: ArmModel, P: ToolMotion>(
             }
         }
         model.ik_all(&pose, &hints, &mut out);
-        // the IK on both sides of t, for paths exactly on the wrist singularity (rare)
+        // The IK on both sides of t, built once per sample for the paths that need it
+        // (rare): those exactly on the wrist singularity, and those next to it (|q5| ≲
+        // 1e-7), where the IK's outer wrist rates are ill-conditioned and it reports the
+        // wrist singular. Their sample is rebuilt from both sides.
         let mut sides: Option<Sides> = None;
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
-            let chosen = tr.choose(cx, k, &out).map(|(q, branch)| {
-                let twin = cx.twins[tr.branch];
-                if !singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) {
-                    return (q, branch);
+            let twin = cx.twins[tr.branch];
+            let chosen = tr.choose(cx, k, &out);
+            let rebuild_at = match &chosen {
+                Ok((q, _))
+                    if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) =>
+                {
+                    Some((*q, q[4].d1))
                 }
-                let s =
-                    sides.get_or_insert_with(|| Sides::evaluate(model, motion, t, q[4].d1, &hints));
-                let previous = (k > 0).then_some(&tr.prev);
-                s.rebuild(tr.branch, twin, previous, &q)
-                    .unwrap_or((q, branch))
-            });
-            // Next to (not on) the singularity, |q5| ≲ 1e-7, the IK's outer wrist rates are
-            // ill-conditioned and it reports the wrist singular: rebuilt the same way.
-            let chosen = match chosen {
-                Err(
-                    e @ Reason::Ik(IkError::Singular {
-                        boundary: Boundary::Wrist,
-                        ..
-                    }),
-                ) if k > 0 => {
+                Err(Reason::Ik(IkError::Singular {
+                    boundary: Boundary::Wrist,
+                    ..
+                })) if k > 0 => Some((tr.prev.map(Jet::constant), tr.prev_rate[4])),
+                _ => None,
+            };
+            let chosen = match rebuild_at {
+                Some((at, wrist_rate)) => {
                     let s = sides.get_or_insert_with(|| {
-                        Sides::evaluate(model, motion, t, tr.prev_rate[4], &hints)
+                        Sides::evaluate(model, motion, t, wrist_rate, &hints)
                     });
-                    let at = tr.prev.map(Jet::constant);
-                    s.rebuild(tr.branch, cx.twins[tr.branch], Some(&tr.prev), &at)
-                        .ok_or(e)
+                    let previous = (k > 0).then_some(&tr.prev);
+                    match s.rebuild(tr.branch, twin, previous, &at) {
+                        Some(rebuilt) => Ok(rebuilt),
+                        None => chosen,
+                    }
                 }
-                other => other,
+                None => chosen,
             };
             if let Err(reason) = chosen.and_then(|(q, b)| tr.step(model, cx, k, t, q, b)) {
                 tr.fail(t, reason);
