@@ -160,7 +160,7 @@ fn ik_all_8(c: &mut Criterion) {
 ///   std (glibc's), for comparison.
 fn parts(c: &mut Criterion) {
     use kidym::runtime::Scalar;
-    use kidym::runtime::ik::{self, RAW};
+    use kidym::runtime::ik::{self, ClosedForm};
     let poses: Vec<Pose<f64>> = joint_jets()
         .iter()
         .map(|q| puma560::forward_kinematics(&q.map(|x| x.v)))
@@ -168,13 +168,21 @@ fn parts(c: &mut Criterion) {
     let hint = [0.0; 6];
     let hints = [hint; 8];
     let interp = interpreter();
-    let raws: Vec<[[f64; RAW]; 8]> = poses
+    // ik_all's outputs: per configuration q (6), excess (3), spread (3)
+    let raws: Vec<[ClosedForm<f64>; 8]> = poses
         .iter()
         .map(|p| {
             let raw = interp
                 .call("ik_all", &[&p.to_array(), &hints.concat()])
                 .unwrap();
-            std::array::from_fn(|k| std::array::from_fn(|j| raw[RAW * k + j]))
+            std::array::from_fn(|k| {
+                let at = |j: usize| raw[12 * k + j];
+                ClosedForm {
+                    q: std::array::from_fn(at),
+                    excess: std::array::from_fn(|j| at(6 + j)),
+                    spread: std::array::from_fn(|j| at(9 + j)),
+                }
+            })
         })
         .collect();
     let mut rng = common::Rng::new(0xA7A2);

@@ -12,12 +12,15 @@
 //!   elbow, wrist signs), from the arm's geometry found in the model; tool poses from
 //!   three tool points;
 //! - [`motion`]: the model's `[[motion]]` tool motions, as programs in time;
+//! - [`catalogue`]: the table of generated functions (name, arguments, shape, doc), each
+//!   paired with its derivation, and the constants both back ends need;
 //! - [`emit`]: programs → Rust tokens (what `kidym::model!` expands to);
 //! - [`eval`]: programs → numbers at run time (the interpreter behind the CLI);
 //! - [`reference`]: an independent numeric Newton–Euler over the typed model, for checks.
 //!
 //! [`compile`] runs the whole pipeline on a model text.
 
+pub mod catalogue;
 pub mod emit;
 pub mod eval;
 pub mod ik;
@@ -28,4 +31,5 @@ pub mod reference;
 pub mod sym;
 
 mod compile;
-pub use compile::{ArgGroup, Compiled, Function, Shape, compile, compile_file};
+pub use catalogue::{ArgGroup, Constants, Function, IkConstants, Shape};
+pub use compile::{Compiled, compile, compile_file};

@@ -7,24 +7,25 @@
 //! `tool_pose_from_points`. Evaluated on a jet of `t`, either gives the pose with its exact
 //! velocity and acceleration.
 
-use crate::compile::{ArgGroup, Function, Shape};
 use crate::mech::spatial::{self, M3, Q4, V3};
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, Model, Motion, MotionLaw, StepKind};
-use crate::sym::{ExprId, Graph};
+use crate::sym::{ExprId, Graph, Program};
 
 /// How many instants of a motion are checked at compile time.
 const CHECKS: usize = 201;
 
-/// The functions of every motion of `model`, after checking that each is defined (finite)
-/// over its duration and, for point laws, that the points move as the rigid tool.
-pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>, Diagnostic> {
+/// The programs of every motion of `model`, in its order, after checking that each is
+/// defined (finite) over its duration and, for point laws, that the points move as the
+/// rigid tool. A pose law's program gives the pose (7 numbers), a point law's the three
+/// points (9).
+pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Vec<Program>, Diagnostic> {
     let mut out = Vec::new();
     for m in &model.motions {
         check(model, tree, m)?;
         let mut g = Graph::new();
         let t = g.var("t");
-        let (outputs, shape) = match &m.law {
+        let outputs = match &m.law {
             MotionLaw::Pose(steps) => {
                 let mut r: M3 = spatial::mconst(&mut g, &crate::mech::spatial::Iso::IDENTITY.r);
                 let mut p: V3 = spatial::zero3(&mut g);
@@ -48,19 +49,13 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
                         }
                     }
                 }
-                (
-                    vec![p[0], p[1], p[2], q[0], q[1], q[2], q[3]],
-                    Shape::MotionPose,
-                )
+                vec![p[0], p[1], p[2], q[0], q[1], q[2], q[3]]
             }
-            MotionLaw::Points(laws) => {
-                let v: Vec<ExprId> = laws
-                    .iter()
-                    .flatten()
-                    .map(|e| e.to_graph(&mut g, &[], Some(t)))
-                    .collect();
-                (v, Shape::MotionPoints)
-            }
+            MotionLaw::Points(laws) => laws
+                .iter()
+                .flatten()
+                .map(|e| e.to_graph(&mut g, &[], Some(t)))
+                .collect::<Vec<ExprId>>(),
         };
         let tv = g.var_id("t").expect("declared");
         let program = g
@@ -72,18 +67,7 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
                 ))
                 .help("this is a bug in kidym; please report it with the model file")
             })?;
-        let how = if matches!(m.law, MotionLaw::Pose(_)) {
-            "its pose law"
-        } else {
-            "its three point laws"
-        };
-        out.push(Function {
-            name: format!("motion_{}", m.name),
-            doc: format!("The tool's pose in motion `{}` at time `t` ({} s long), from {how}; on jets of `t`, with its exact velocity and acceleration.", m.name, m.duration),
-            args: vec![ArgGroup::Time],
-            shape,
-            program,
-        });
+        out.push(program);
     }
     Ok(out)
 }

@@ -141,8 +141,33 @@ impl fmt::Display for IkError {
     }
 }
 
-/// How many numbers a closed-form IK program returns: six angles and six margins.
-pub const RAW: usize = 12;
+/// One configuration's closed-form solution, as a generated IK function (or the
+/// interpreter) computes it, before [`finish`] decides whether it is one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosedForm<S> {
+    /// The six joint values, in coordinate order (any turn; [`finish`] picks it).
+    pub q: [S; 6],
+    /// How far the pose lies beyond the shoulder, elbow and wrist boundaries (m, m, cosine
+    /// units): positive is out of reach, zero or below within it.
+    pub excess: [S; 3],
+    /// The spread at each boundary: the sine of the half-angle between the subproblem's
+    /// two roots (0 on the boundary, where the rates are unbounded).
+    pub spread: [S; 3],
+}
+
+/// The tool pose computed from three of its points, as `tool_pose_from_points` (or the
+/// interpreter) computes it, before [`pose_from_points`] decides whether it is one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointsFit<S> {
+    /// The tool frame's origin, absolute frame.
+    pub position: [S; 3],
+    /// Its orientation (w, x, y, z).
+    pub orientation: [S; 4],
+    /// The largest disagreement of the points' mutual distances with the rigid tool's, m.
+    pub disagreement: S,
+    /// The sine of the points' triangle angle at the first point (0: collinear).
+    pub sine: S,
+}
 
 /// A reach margin above this (m, or cosine units) is out of reach; below, on the boundary.
 pub const REACH_TOLERANCE: f64 = 1e-12;
@@ -204,8 +229,7 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
     })
 }
 
-/// The result of a closed-form solution: `raw` holds q1…q6 then the margins (shoulder,
-/// elbow, wrist excess; shoulder, elbow, wrist spread). A margin above `reach_tolerance`
+/// The result of a closed-form solution. An excess above `reach_tolerance`
 /// ([`REACH_TOLERANCE`] for an exact wrist; more where Newton refinement will correct an
 /// idealised wrist) is out of reach. Angles are moved by multiples of 2π into `ranges`
 /// where they fit, as near to `hint` as possible (so a motion stays continuous), else as
@@ -213,7 +237,7 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
 /// ([`check_pose`]): a closed form fed a non-unit quaternion gives joint values for some
 /// other pose.
 pub fn finish<S: Scalar>(
-    raw: &[S; RAW],
+    solution: &ClosedForm<S>,
     pose: &Pose<S>,
     ranges: &[Option<(f64, f64)>; 6],
     hint: &[f64; 6],
@@ -222,23 +246,25 @@ pub fn finish<S: Scalar>(
     check_pose(pose)?;
     let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     for (k, b) in boundaries.iter().enumerate() {
-        let by = raw[6 + k].value();
+        let by = solution.excess[k].value();
         if by > reach_tolerance || !by.is_finite() {
             let by = if by.is_finite() { by } else { f64::INFINITY };
             return Err(IkError::OutOfReach { boundary: *b, by });
         }
     }
-    let mut q = [raw[0]; 6];
+    let mut q = solution.q;
     for i in 0..6 {
-        let rates = raw[i].rates();
+        let rates = solution.q[i].rates();
         if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
             let rate = rates[0].max(rates[1]);
             // the boundary whose spread is smallest; unbounded rates are its doing only
             // near it
             let k = (0..3)
-                .min_by(|&a, &b| raw[9 + a].value().total_cmp(&raw[9 + b].value()))
+                .min_by(|&a, &b| {
+                    (solution.spread[a].value()).total_cmp(&solution.spread[b].value())
+                })
                 .unwrap_or(0);
-            if raw[9 + k].value() > SINGULAR_SPREAD {
+            if solution.spread[k].value() > SINGULAR_SPREAD {
                 return Err(IkError::TooFast { rate });
             }
             return Err(IkError::Singular {
@@ -246,7 +272,7 @@ pub fn finish<S: Scalar>(
                 rate,
             });
         }
-        q[i] = fit(raw[i], ranges[i], hint[i]);
+        q[i] = fit(solution.q[i], ranges[i], hint[i]);
     }
     Ok(q)
 }
@@ -296,24 +322,25 @@ fn ceil(x: f64) -> f64 {
     if r < x { r + 1.0 } else { r }
 }
 
-/// The status of the three-point input: `raw` holds the pose (7) then the rigid-tool
-/// disagreement (m) and the sine of the triangle's angle.
-pub fn pose_from_points<S: Scalar>(raw: &[S; 9], tolerance: f64) -> Result<Pose<S>, IkError> {
-    let sine = raw[8].value();
+/// The status of the three-point input: the pose, unless the points are not finite,
+/// (nearly) collinear, or disagree with the rigid tool by more than `tolerance` (m).
+pub fn pose_from_points<S: Scalar>(fit: &PointsFit<S>, tolerance: f64) -> Result<Pose<S>, IkError> {
+    let sine = fit.sine.value();
+    let p = fit.position.map(|x| x.value());
     // guarded divisions keep the sine finite for finite points
-    if !(sine.is_finite() && (raw[0].value() + raw[1].value() + raw[2].value()).is_finite()) {
+    if !(sine.is_finite() && (p[0] + p[1] + p[2]).is_finite()) {
         return Err(IkError::NotFinite);
     }
     if sine <= 1e-6 {
         return Err(IkError::Collinear { sine });
     }
-    let by = raw[7].value();
+    let by = fit.disagreement.value();
     if by.is_nan() || by > tolerance {
         return Err(IkError::NotRigid { by });
     }
     Ok(Pose {
-        position: [raw[0], raw[1], raw[2]],
-        orientation: [raw[3], raw[4], raw[5], raw[6]],
+        position: fit.position,
+        orientation: fit.orientation,
     })
 }
 
@@ -603,17 +630,17 @@ mod tests {
         use crate::Jet;
         let ranges = [None; 6];
         let pose = Pose::from_array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0].map(Jet::cst));
-        let margins = |spread: f64| [-1.0, -1.0, -1.0, 0.5, 0.5, spread];
-        let mut raw = [Jet::cst(0.0); RAW];
-        for (k, m) in margins(0.3).iter().enumerate() {
-            raw[6 + k] = Jet::cst(*m);
-        }
-        raw[2] = Jet::new(0.1, 5e3, 0.0);
+        let mut raw = ClosedForm {
+            q: [Jet::cst(0.0); 6],
+            excess: [-1.0; 3].map(Jet::cst),
+            spread: [0.5, 0.5, 0.3].map(Jet::cst),
+        };
+        raw.q[2] = Jet::new(0.1, 5e3, 0.0);
         assert_eq!(
             finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::TooFast { rate: 5e3 })
         );
-        raw[11] = Jet::cst(1e-9);
+        raw.spread[2] = Jet::cst(1e-9);
         assert!(matches!(
             finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::Singular {
@@ -621,7 +648,7 @@ mod tests {
                 ..
             })
         ));
-        raw[7] = Jet::cst(f64::NAN);
+        raw.excess[1] = Jet::cst(f64::NAN);
         assert_eq!(
             finish(&raw, &pose, &ranges, &[0.0; 6], REACH_TOLERANCE),
             Err(IkError::OutOfReach {

@@ -1,6 +1,6 @@
 //! One generated function.
 
-use crate::compile::{ArgGroup, Function, Shape};
+use crate::catalogue::{ArgGroup, CLOSED_FORM, Constants, Function, POINTS_FIT, Shape};
 use crate::sym::{Arg, Func, Op, Program};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -10,10 +10,8 @@ use std::collections::HashSet;
 pub struct Context<'a> {
     /// The path of the runtime crate (`::kidym::runtime`).
     pub runtime: &'a TokenStream,
-    /// Degrees of freedom.
-    pub dof: usize,
-    /// The coordinate whose previous value is the IK hint (joint 4).
-    pub hint_index: usize,
+    /// The model's constants (sizes, the IK hint coordinate, whether IK is refined).
+    pub constants: &'a Constants,
 }
 
 /// The tokens of one function.
@@ -22,13 +20,17 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
     let names = Names::new(&f.program);
     let name = format_ident!("{}", f.name);
     let doc = format!(" {}", f.doc);
-    let dof = Literal::usize_unsuffixed(cx.dof);
+    let dims = &cx.constants.dims;
+    let ik = cx.constants.ik.as_ref();
+    let hint_index = Literal::usize_unsuffixed(ik.map_or(0, |ik| ik.hint_coordinate));
+    let refine = ik.is_some_and(|ik| ik.refine);
+    let dof = Literal::usize_unsuffixed(dims.dof);
     let mut params = Vec::new();
     let mut arrays = Vec::new();
     let mut patterns = Vec::new();
     let mut inputs = f.program.inputs.iter().map(|n| ident(n));
     let mut take = |n: usize| -> Vec<Ident> { inputs.by_ref().take(n).collect() };
-    for group in &f.args {
+    for group in f.args() {
         let arg = format_ident!("{}", group.name());
         match group {
             ArgGroup::Time => {
@@ -38,7 +40,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
                 arrays.push(quote!(#arg));
             }
             ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => {
-                let idents = take(cx.dof);
+                let idents = take(dims.dof);
                 params.push(quote!(#arg: &[S; #dof]));
                 patterns.push(quote!([#(#idents),*]));
                 arrays.push(quote!(*#arg));
@@ -53,16 +55,17 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             }
             ArgGroup::Hint => {
                 let h = take(1);
-                let i = Literal::usize_unsuffixed(cx.hint_index);
+                let i = &hint_index;
                 params.push(quote!(#arg: &[f64; #dof]));
                 patterns.push(quote!(#(#h)*));
                 arrays.push(quote!(S::cst(#arg[#i])));
             }
-            ArgGroup::Hints(n) => {
-                let h = take(*n);
-                let i = Literal::usize_unsuffixed(cx.hint_index);
-                let nl = Literal::usize_unsuffixed(*n);
-                let ks = (0..*n).map(Literal::usize_unsuffixed);
+            ArgGroup::Hints => {
+                let n = dims.configurations;
+                let h = take(n);
+                let i = &hint_index;
+                let nl = Literal::usize_unsuffixed(n);
+                let ks = (0..n).map(Literal::usize_unsuffixed);
                 params.push(quote!(#arg: &[[f64; #dof]; #nl]));
                 patterns.push(quote!([#(#h),*]));
                 arrays.push(quote!([#(S::cst(#arg[#ks][#i])),*]));
@@ -89,12 +92,9 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         .iter()
         .map(|&a| names.operand(a))
         .collect();
-    let (ret, value) = match f.shape {
+    let (ret, value) = match f.shape() {
         Shape::Scalar => (quote!(S), quote!(#(#outs)*)),
-        Shape::Vector(n) => {
-            let n = Literal::usize_unsuffixed(n);
-            (quote!([S; #n]), quote!([#(#outs),*]))
-        }
+        Shape::PerCoordinate => (quote!([S; #dof]), quote!([#(#outs),*])),
         Shape::Pose => {
             let (p, q) = outs.split_at(3.min(outs.len()));
             (
@@ -102,7 +102,8 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
                 quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] }),
             )
         }
-        Shape::Poses(n) => {
+        Shape::PosePerBody => {
+            let n = dims.bodies;
             let items = outs.chunks(7).map(|c| {
                 let (p, q) = (&c[..3], &c[3..]);
                 quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] })
@@ -110,12 +111,14 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Pose<S>; #n]), quote!([#(#items),*]))
         }
-        Shape::Points(n) => {
+        Shape::PointPerPoint => {
+            let n = dims.points;
             let items = outs.chunks(3).map(|c| quote!([#(#c),*]));
             let n = Literal::usize_unsuffixed(n);
             (quote!([[S; 3]; #n]), quote!([#(#items),*]))
         }
-        Shape::Twists(n) => {
+        Shape::TwistPerBody => {
+            let n = dims.bodies;
             let items = outs.chunks(6).map(|c| {
                 let (v, w) = (&c[..3], &c[3..]);
                 quote!(#runtime::Twist { linear: [#(#v),*], angular: [#(#w),*] })
@@ -123,27 +126,27 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
             let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Twist<S>; #n]), quote!([#(#items),*]))
         }
-        Shape::Jacobian(n) => {
-            let rows = outs.chunks(n).map(|c| quote!([#(#c),*]));
-            let n = Literal::usize_unsuffixed(n);
-            (quote!([[S; #n]; 6]), quote!([#(#rows),*]))
+        Shape::Jacobian => {
+            let rows = outs.chunks(dims.dof.max(1)).map(|c| quote!([#(#c),*]));
+            (quote!([[S; #dof]; 6]), quote!([#(#rows),*]))
         }
-        Shape::Ik { refine: false } => {
+        Shape::Ik if !refine => {
             let finish = ik_finish(runtime, &outs, &quote!(hint), Refine::No);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
         }
         // Refined: the straight-line code reports what Newton did; a wrapper drops it.
-        Shape::Ik { refine: true } => (
+        Shape::Ik => (
             quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
             ik_finish(runtime, &outs, &quote!(hint), Refine::Reported),
         ),
-        Shape::IkAll { n, refine } => {
-            let items = outs.chunks(runtime_ik_raw()).enumerate().map(|(k, c)| {
+        Shape::IkAll => {
+            let per = Shape::Ik.outputs(dims);
+            let items = outs.chunks(per).enumerate().map(|(k, c)| {
                 let k = Literal::usize_unsuffixed(k);
                 let how = if refine { Refine::Silent } else { Refine::No };
                 ik_finish(runtime, c, &quote!(&hints[#k]), how)
             });
-            let n = Literal::usize_unsuffixed(n);
+            let n = Literal::usize_unsuffixed(dims.configurations);
             (
                 quote!([Result<[S; 6], #runtime::ik::IkError>; #n]),
                 quote!([#(#items),*]),
@@ -163,12 +166,15 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
                 quote!(tool_pose_from_points(&[#(#pts),*])),
             )
         }
-        Shape::PointsPose => (
-            quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
-            quote!(#runtime::ik::pose_from_points(&[#(#outs),*], POINT_TOLERANCE)),
-        ),
+        Shape::PointsPose => {
+            let fit = fields(&quote!(#runtime::ik::PointsFit), &POINTS_FIT, &outs);
+            (
+                quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
+                quote!(#runtime::ik::pose_from_points(&#fit, POINT_TOLERANCE)),
+            )
+        }
     };
-    if let Shape::Ik { refine: true } = f.shape {
+    if f.shape() == Shape::Ik && refine {
         let refined = format_ident!("{}_refined", f.name);
         let refined_doc = format!(
             " {} With the iterations and final residual of the Newton refinement (the robot's wrist axes miss Pieper's condition slightly).",
@@ -200,9 +206,21 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
     }
 }
 
-/// How many outputs one configuration's IK program has (`kidym_runtime::ik::RAW`).
-fn runtime_ik_raw() -> usize {
-    kidym_runtime::ik::RAW
+/// A struct literal `path { field: [..], .. }` of a program's outputs, in the order and
+/// lengths of the catalogue's `parts` (a field of length one is a number, not an array).
+fn fields(path: &TokenStream, parts: &[(&str, usize)], outs: &[TokenStream]) -> TokenStream {
+    let mut rest = outs;
+    let items = parts.iter().map(|&(name, len)| {
+        let (these, more) = rest.split_at(len.min(rest.len()));
+        rest = more;
+        let name = format_ident!("{name}");
+        if len == 1 {
+            quote!(#name: #(#these)*)
+        } else {
+            quote!(#name: [#(#these),*])
+        }
+    });
+    quote!(#path { #(#items),* })
 }
 
 /// Whether and how a configuration's closed-form solution is refined by Newton's method.
@@ -223,8 +241,8 @@ fn ik_finish(
     hint: &TokenStream,
     how: Refine,
 ) -> TokenStream {
-    let finish =
-        quote!(#runtime::ik::finish(&[#(#raw),*], pose, &RANGES, #hint, IK_REACH_TOLERANCE));
+    let solution = fields(&quote!(#runtime::ik::ClosedForm), &CLOSED_FORM, raw);
+    let finish = quote!(#runtime::ik::finish(&#solution, pose, &RANGES, #hint, IK_REACH_TOLERANCE));
     let refined = quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS, &RANGES, #hint)));
     match how {
         Refine::No => finish,

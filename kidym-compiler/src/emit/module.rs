@@ -30,16 +30,17 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
         }
         None => quote!(None),
     };
-    let ranges = m.coordinates.iter().map(|c| match c.range {
+    let k = &c.constants;
+    let ranges = k.ranges.iter().map(|r| match *r {
         Some((lo, hi)) => {
             let (lo, hi) = (float(lo), float(hi));
             quote!(Some((#lo, #hi)))
         }
         None => quote!(None),
     });
-    let rates = m.coordinates.iter().map(|c| some(c.max_rate));
-    let bounds = m.drives.iter().map(|d| some(d.bound));
-    let tool = Literal::usize_unsuffixed(c.tool);
+    let rates = k.max_rates.iter().map(|&r| some(r));
+    let bounds = k.drive_bounds.iter().map(|&b| some(b));
+    let tool = Literal::usize_unsuffixed(k.tool);
     let include = model_path.map(|p| {
         quote! {
             /// The model file this module was generated from.
@@ -89,28 +90,26 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
     });
     let cx = Context {
         runtime,
-        dof: m.dof(),
-        hint_index: c.ik.as_ref().map_or(0, |ik| ik.arm.coordinates[3]),
+        constants: k,
     };
     let functions = c.functions.iter().map(|f| function(f, &cx));
-    let ik_items = c.ik.as_ref().map(|ik| {
-        let names = &ik.names;
+    let ik_items = k.ik.as_ref().map(|ik| {
+        let names = &ik.configurations;
         let n = Literal::usize_unsuffixed(names.len());
-        let spec = m.ik.as_ref();
-        let tol = float(spec.map_or(1e-6, |s| s.point_tolerance));
-        let iters = Literal::usize_unsuffixed(spec.map_or(30, |s| s.max_iterations));
-        let reach = float(ik.reach_tolerance());
-        let twins = ik.wrist_twins().into_iter().map(|t| match t {
+        let tol = float(ik.point_tolerance);
+        let iters = Literal::usize_unsuffixed(ik.max_iterations);
+        let reach = float(ik.reach_tolerance);
+        let twins = ik.wrist_twins.iter().map(|t| match *t {
             Some(i) => {
                 let i = Literal::usize_unsuffixed(i);
                 quote!(Some(#i))
             }
             None => quote!(None),
         });
-        let motors = (0..m.dof()).map(|c| match m.rotors.iter().find(|r| r.coordinate == c).and_then(|r| r.electric.map(|e| (r.ratio, e))) {
-            Some((g, (k, r))) => {
-                let (g, k, r) = (float(g), float(k), float(r));
-                quote!(Some(#runtime::Motor { ratio: #g, torque_constant: #k, resistance: #r }))
+        let motors = k.motors.iter().map(|motor| match motor {
+            Some(motor) => {
+                let (g, kt, r) = (float(motor.ratio), float(motor.torque_constant), float(motor.resistance));
+                quote!(Some(#runtime::Motor { ratio: #g, torque_constant: #kt, resistance: #r }))
             }
             None => quote!(None),
         });

@@ -1,7 +1,8 @@
 //! A compiled model run by the interpreter, behind the runtime's `Model` trait.
 
-use crate::compile::{ArgGroup, Compiled, Function};
-use kidym_runtime::ik::{self, IkError};
+use crate::catalogue::{ArgGroup, Constants, Function};
+use crate::compile::Compiled;
+use kidym_runtime::ik::{self, ClosedForm, IkError, PointsFit};
 use kidym_runtime::{Pose, Scalar};
 use std::cell::RefCell;
 
@@ -53,33 +54,23 @@ impl Interpreted {
         super::run(&f.program, inputs, slots, out);
     }
 
+    /// The model's constants.
+    fn constants(&self) -> &Constants {
+        &self.compiled.constants
+    }
+
     /// The program inputs of `f` from its argument groups.
     fn gather<S: Scalar>(&self, f: &Function, args: &[&[S]], inputs: &mut Vec<S>) {
-        let dof = self.compiled.model.dof();
+        let k = self.constants();
+        let hint = k.ik.as_ref().map_or(0, |ik| ik.hint_coordinate);
         inputs.clear();
-        for (group, a) in f.args.iter().zip(args) {
+        for (&group, a) in f.args().iter().zip(args) {
+            let n = group.inputs(&k.dims);
             match group {
-                ArgGroup::Time => inputs.push(a[0]),
-                ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => {
-                    inputs.extend_from_slice(&a[..dof])
-                }
-                ArgGroup::Pose => inputs.extend_from_slice(&a[..7]),
-                ArgGroup::Hint => inputs.push(
-                    a[self
-                        .compiled
-                        .ik
-                        .as_ref()
-                        .map_or(0, |ik| ik.arm.coordinates[3])],
-                ),
-                ArgGroup::Hints(n) => {
-                    let idx = self
-                        .compiled
-                        .ik
-                        .as_ref()
-                        .map_or(0, |ik| ik.arm.coordinates[3]);
-                    inputs.extend((0..*n).map(|c| a[6 * c + idx]));
-                }
-                ArgGroup::Points => inputs.extend_from_slice(&a[..9]),
+                ArgGroup::Hint => inputs.push(a[hint]),
+                // one joint vector of `dof` numbers per configuration, read at the hint
+                ArgGroup::Hints => inputs.extend((0..n).map(|c| a[k.dims.dof * c + hint])),
+                _ => inputs.extend_from_slice(&a[..n]),
             }
         }
     }
@@ -109,7 +100,10 @@ impl Interpreted {
 impl Interpreted {
     /// The configurations' names, if the model has `[ik]`.
     pub fn configurations(&self) -> &[String] {
-        self.compiled.ik.as_ref().map_or(&[], |ik| &ik.names)
+        self.constants()
+            .ik
+            .as_ref()
+            .map_or(&[], |ik| &ik.configurations)
     }
 
     /// Inverse kinematics of configuration number `config` (as the generated `ik_<name>`);
@@ -137,8 +131,9 @@ impl Interpreted {
             return None;
         }
         let raw = self.run_generic("ik_all", &[&pose.to_array(), &flat])?;
+        let per = crate::catalogue::Shape::Ik.outputs(&self.constants().dims);
         Some(
-            raw.chunks(ik::RAW)
+            raw.chunks(per)
                 .zip(hints)
                 .map(|(c, h)| self.finish(c, pose, h))
                 .collect(),
@@ -152,13 +147,16 @@ impl Interpreted {
     ) -> Option<Result<Pose<S>, IkError>> {
         let flat: Vec<S> = points.iter().flatten().copied().collect();
         let raw = self.run_generic("tool_pose_from_points", &[&flat])?;
-        let tol = self
-            .compiled
-            .model
-            .ik
-            .as_ref()
-            .map_or(1e-6, |s| s.point_tolerance);
-        Some(ik::pose_from_points(&<[S; 9]>::try_from(raw).ok()?, tol))
+        let tol = self.constants().ik.as_ref()?.point_tolerance;
+        let mut r = Reader(&raw);
+        // the fields in the order of `catalogue::POINTS_FIT`
+        let fit = PointsFit {
+            position: r.array(),
+            orientation: r.array(),
+            disagreement: r.one(),
+            sine: r.one(),
+        };
+        Some(ik::pose_from_points(&fit, tol))
     }
 
     /// [`Interpreted::ik`] with what Newton refinement did (`None`: the model's wrist is
@@ -190,20 +188,23 @@ impl Interpreted {
         pose: &Pose<S>,
         hint: &[f64; 6],
     ) -> Result<([S; 6], Option<ik::Refinement>), IkError> {
-        let m = &self.compiled.model;
-        let ranges: [Option<(f64, f64)>; 6] =
-            std::array::from_fn(|i| m.coordinates.get(i).and_then(|c| c.range));
-        let raw: [S; ik::RAW] = std::array::from_fn(|i| raw[i]);
-        let tol = self
-            .compiled
-            .ik
-            .as_ref()
-            .map_or(ik::REACH_TOLERANCE, |ik| ik.reach_tolerance());
-        let q = ik::finish(&raw, pose, &ranges, hint, tol)?;
-        if !self.compiled.ik.as_ref().is_some_and(|ik| ik.refine) {
+        let k = self.constants();
+        let Some(constants) = k.ik.as_ref() else {
+            return Err(IkError::NotFinite);
+        };
+        let ranges = k.arm_ranges();
+        let mut r = Reader(raw);
+        // the fields in the order of `catalogue::CLOSED_FORM`
+        let solution = ClosedForm {
+            q: r.array(),
+            excess: r.array(),
+            spread: r.array(),
+        };
+        let q = ik::finish(&solution, pose, &ranges, hint, constants.reach_tolerance)?;
+        if !constants.refine {
             return Ok((q, None));
         }
-        let iterations = m.ik.as_ref().map_or(30, |s| s.max_iterations);
+        let iterations = constants.max_iterations;
         let fk = |q: &[S; 6]| {
             let p = self
                 .run_generic("forward_kinematics", &[&q[..]])
@@ -266,7 +267,10 @@ impl kidym_runtime::ArmModel for Interpreted {
         &self.configurations()[i]
     }
     fn wrist_twin(&self, i: usize) -> Option<usize> {
-        self.compiled.ik.as_ref().and_then(|ik| ik.wrist_twins()[i])
+        self.constants()
+            .ik
+            .as_ref()
+            .and_then(|ik| ik.wrist_twins[i])
     }
     fn ik_all(
         &self,
@@ -284,27 +288,32 @@ impl kidym_runtime::ArmModel for Interpreted {
         }
     }
     fn range(&self, i: usize) -> Option<(f64, f64)> {
-        self.compiled.model.coordinates[i].range
+        self.constants().ranges[i]
     }
     fn max_rate(&self, i: usize) -> Option<f64> {
-        self.compiled.model.coordinates[i].max_rate
+        self.constants().max_rates[i]
     }
     fn drive_bound(&self, i: usize) -> Option<f64> {
-        self.compiled.model.drives[i].bound
+        self.constants().drive_bounds[i]
     }
     fn motor(&self, i: usize) -> Option<kidym_runtime::Motor> {
-        let r = self
-            .compiled
-            .model
-            .rotors
-            .iter()
-            .find(|r| r.coordinate == i)?;
-        let (k, res) = r.electric?;
-        Some(kidym_runtime::Motor {
-            ratio: r.ratio,
-            torque_constant: k,
-            resistance: res,
-        })
+        self.constants().motors[i]
+    }
+}
+
+/// Reads a program's outputs field by field, in order (the catalogue's layout of a
+/// struct-valued shape).
+struct Reader<'a, S>(&'a [S]);
+
+impl<S: Copy> Reader<'_, S> {
+    fn array<const N: usize>(&mut self) -> [S; N] {
+        let (these, rest) = self.0.split_at(N);
+        self.0 = rest;
+        std::array::from_fn(|i| these[i])
+    }
+
+    fn one(&mut self) -> S {
+        self.array::<1>()[0]
     }
 }
 

@@ -22,7 +22,6 @@
 use super::derive::{Signs, solve};
 use super::geometry::Arm;
 use super::vec3::{cross, dot, scale, sub};
-use crate::eval;
 use crate::mech::spatial::{self, Iso};
 use crate::model::{Elbow, Shoulder};
 use crate::sym::Graph;
@@ -153,7 +152,7 @@ pub fn sign_map(arm: &Arm) -> Result<[[(i8, i8); 2]; 2], String> {
         input.extend_from_slice(&tool.p);
         input.push(0.0);
         let mut out = vec![0.0; outs.len()];
-        eval::run(&program, &input, &mut Vec::new(), &mut out);
+        program.run(&input, &mut Vec::new(), &mut out);
         let mut ok = true;
         let mut found = Vec::new();
         for (k, &(s, e)) in pairs.iter().enumerate() {

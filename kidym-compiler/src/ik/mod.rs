@@ -7,9 +7,10 @@
 //! - [`configs`]: what the signs are called (shoulder, elbow, wrist);
 //! - [`points`]: the tool pose from three of its points; matrix → quaternion.
 //!
-//! [`derive_functions`] produces the programs the back ends emit: `ik_<configuration>` for
-//! each configuration, `ik_all` computing every configuration at once (sharing what they
-//! share), and `tool_pose_from_points` when `[ik] points` are given.
+//! [`derive_programs`] produces the programs the function catalogue
+//! ([`crate::catalogue`]) turns into `ik_<configuration>` for each configuration, `ik_all`
+//! computing every configuration at once (sharing what they share), and
+//! `tool_pose_from_points` when `[ik] points` are given.
 
 pub mod configs;
 pub mod derive;
@@ -18,11 +19,10 @@ pub mod points;
 pub mod subproblems;
 pub mod vec3;
 
-use crate::compile::{ArgGroup, Function, Shape};
 use crate::mech::spatial::V3;
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, Elbow, Model, Shoulder, Wrist};
-use crate::sym::{ExprId, Graph, VarId};
+use crate::sym::{ExprId, Graph, Program, VarId};
 use derive::{Signs, solve};
 use geometry::Arm;
 
@@ -69,11 +69,23 @@ const POSE: [&str; 7] = ["x", "y", "z", "qw", "qx", "qy", "qz"];
 /// The name of the free-angle hint input (joint 4's angle at the wrist singularity).
 pub const HINT: &str = "hint4";
 
-/// Derives the IK functions of a model with `[ik]`.
-pub fn derive_functions(
-    model: &Model,
-    tree: &JointTree,
-) -> Result<Option<(Ik, Vec<Function>)>, Diagnostic> {
+/// The IK programs of a model with `[ik]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IkPrograms {
+    /// The IK's constants and configurations.
+    pub ik: Ik,
+    /// One program per configuration, in the order of [`Ik::names`]: a pose and the hint
+    /// coordinate in, a [`kidym_runtime::ik::ClosedForm`] out.
+    pub configurations: Vec<Program>,
+    /// Every configuration at once: a pose and one hint per configuration in, one
+    /// closed form per configuration out.
+    pub all: Program,
+    /// The tool pose from the three `[ik] points` (a [`kidym_runtime::ik::PointsFit`]).
+    pub points: Option<Program>,
+}
+
+/// Derives the IK programs of a model with `[ik]` (`None` without).
+pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkPrograms>, Diagnostic> {
     let Some(spec) = &model.ik else {
         return Ok(None);
     };
@@ -114,7 +126,7 @@ pub fn derive_functions(
         signs.push(sg);
     }
     let refine = arm.needs_refinement();
-    let mut functions = Vec::new();
+    let mut configurations = Vec::new();
     // Pose input: x, y, z, qw, qx, qy, qz, then the hint.
     let mut g = Graph::new();
     let pv: Vec<ExprId> = POSE.iter().map(|n| g.var(n)).collect();
@@ -133,13 +145,7 @@ pub fn derive_functions(
         let program = g
             .lower(&format!("ik_{name}"), &inputs, &outputs)
             .map_err(internal)?;
-        functions.push(Function {
-            name: format!("ik_{name}"),
-            doc: format!("Inverse kinematics of configuration `{name}`: the coordinates that put the tool body `{}` at `pose`, or why there are none. `hint` is the previous joint vector along a motion (or any guess): it fixes the free wrist angle at the wrist singularity and which turn of each angle is returned.", model.bodies[spec.tool].name),
-            args: vec![ArgGroup::Pose, ArgGroup::Hint],
-            shape: Shape::Ik { refine },
-            program,
-        });
+        configurations.push(program);
     }
     // Every configuration at once, each with its own hint (its previous sample).
     let hint_names: Vec<String> = (0..names.len()).map(|c| format!("{HINT}_{c}")).collect();
@@ -156,14 +162,8 @@ pub fn derive_functions(
         .chain(hint_names.iter().cloned())
         .map(|n| g.var_id(&n).expect("declared"))
         .collect();
-    let program = g.lower("ik_all", &all_inputs, &all).map_err(internal)?;
-    functions.push(Function {
-        name: "ik_all".into(),
-        doc: "Inverse kinematics of every configuration at once, in the order of `CONFIGURATIONS` (shared subexpressions computed once); `hints[c]` is configuration c's previous joint vector.".into(),
-        args: vec![ArgGroup::Pose, ArgGroup::Hints(names.len())],
-        shape: Shape::IkAll { n: names.len(), refine },
-        program,
-    });
+    let all = g.lower("ik_all", &all_inputs, &all).map_err(internal)?;
+    let mut points_program = None;
     if let Some(pts) = spec.points {
         let mut g = Graph::new();
         let mut names_in = Vec::new();
@@ -195,24 +195,19 @@ pub fn derive_functions(
         let program = g
             .lower("tool_pose_from_points", &inputs, &outputs)
             .map_err(internal)?;
-        let pn: Vec<&str> = pts.iter().map(|&p| model.points[p].name.as_str()).collect();
-        functions.push(Function {
-            name: "tool_pose_from_points".into(),
-            doc: format!("The tool's pose from the positions of its points {} (absolute frame), or why they cannot be the rigid tool's (collinear, or off by more than the point tolerance).", pn.join(", ")),
-            args: vec![ArgGroup::Points],
-            shape: Shape::PointsPose,
-            program,
-        });
+        points_program = Some(program);
     }
-    Ok(Some((
-        Ik {
+    Ok(Some(IkPrograms {
+        ik: Ik {
             arm,
             names,
             signs,
             refine,
         },
-        functions,
-    )))
+        configurations,
+        all,
+        points: points_program,
+    }))
 }
 
 /// q in coordinate order, then the six margins.

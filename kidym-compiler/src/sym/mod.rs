@@ -7,6 +7,7 @@
 //! - [`deriv`]: symbolic (directional) derivatives;
 //! - [`lower`]: a [`Program`] — the instruction list both back ends run — with one slot per
 //!   shared subexpression and `sin`/`cos` of one angle fused into one call;
+//! - [`run`]: a program evaluated on numbers (`f64` or jets), as the interpreter does;
 //! - [`count`]: operation counts of a program.
 
 pub mod build;
@@ -14,6 +15,7 @@ pub mod count;
 pub mod deriv;
 pub mod graph;
 pub mod lower;
+pub mod run;
 
 pub use count::OpCount;
 pub use graph::{ExprId, Func, Graph, Node, VarId};

@@ -125,7 +125,7 @@ fn finite(values: &[f64], line: usize) -> Result<(), Failure> {
 pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Failure> {
     let c = load(model)?;
     let b = match body {
-        None => c.tool,
+        None => c.tool(),
         Some(name) => c.model.body_index(name).ok_or_else(|| {
             let known: Vec<&str> = c.model.bodies.iter().map(|b| b.name.as_str()).collect();
             Failure(format!(
@@ -161,7 +161,7 @@ pub fn dynamics(model: &Path, states: &Path) -> Result<String, Failure> {
     let f = c
         .function("inverse_dynamics")
         .ok_or_else(|| Failure("error: no inverse dynamics".into()))?;
-    let t_index = f.args.iter().position(|a| *a == ArgGroup::Time);
+    let t_index = f.args().iter().position(|a| *a == ArgGroup::Time);
     let uses_time = f.program.instrs.iter().any(|i| {
         [i.a, i.b]
             .iter()

@@ -1,0 +1,175 @@
+//! Every entry of the catalogue paired with its derivation: mechanics, IK, motions.
+
+use super::constants::Constants;
+use super::table::{self, ArgGroup, CATALOGUE, Entry, Kind, Presence, Shape};
+use crate::ik::{self, Ik};
+use crate::mech::Mechanics;
+use crate::model::{Diagnostic, Model, MotionLaw};
+use crate::motion;
+use crate::sym::{ExprId, OpCount, Program, VarId};
+
+/// One generated function: its catalogue entry, its name and documentation for this model,
+/// and its program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Function {
+    /// What the catalogue says of it (arguments, shape).
+    pub entry: &'static Entry,
+    /// Its name in the generated module (`ik_lun`, `motion_spiral`, ...).
+    pub name: String,
+    /// Its documentation, with the model's names filled in.
+    pub doc: String,
+    /// The instruction list.
+    pub program: Program,
+}
+
+impl Function {
+    /// Its inputs, in order.
+    pub fn args(&self) -> &'static [ArgGroup] {
+        self.entry.args
+    }
+
+    /// Its result.
+    pub fn shape(&self) -> Shape {
+        self.entry.shape
+    }
+
+    /// Operation counts of the function.
+    pub fn op_count(&self) -> OpCount {
+        OpCount::of(&self.program)
+    }
+}
+
+/// What [`derive`] makes of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Derived {
+    /// The functions, in the catalogue's order.
+    pub functions: Vec<Function>,
+    /// The inverse kinematics, if the model has `[ik]`.
+    pub ik: Option<Ik>,
+    /// The numbers both back ends need.
+    pub constants: Constants,
+}
+
+/// Derives every function of the catalogue that `model` has.
+pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
+    let mut m = Mechanics::new(model);
+    let ik = ik::derive_programs(model, &m.tree).map_err(|d| vec![d])?;
+    let motions = motion::derive_programs(model, &m.tree).map_err(|d| vec![d])?;
+    let constants = Constants::new(model, ik.as_ref().map(|p| &p.ik));
+    let tool = constants.tool;
+    let tool_name = model.bodies.get(tool).map_or("", |b| b.name.as_str());
+    let fill = |doc: &str, name: &str| doc.replace("{tool}", tool_name).replace("{name}", name);
+    let mut functions = Vec::new();
+    for entry in CATALOGUE {
+        let function = |name: String, doc: String, program: Program| Function {
+            entry,
+            name,
+            doc,
+            program,
+        };
+        match entry.presence {
+            Presence::Always => {
+                let program = mechanics(&mut m, entry, tool)?;
+                let doc = fill(entry.doc, "");
+                functions.push(function(entry.name.to_string(), doc, program));
+            }
+            Presence::WithIk | Presence::WithIkPoints => {
+                let Some(p) = &ik else { continue };
+                match entry.kind {
+                    Kind::Ik => {
+                        for (c, program) in p.ik.names.iter().zip(&p.configurations) {
+                            let doc = fill(entry.doc, c);
+                            functions.push(function(entry.name_for(c), doc, program.clone()));
+                        }
+                    }
+                    Kind::IkAll => {
+                        let doc = fill(entry.doc, "");
+                        functions.push(function(entry.name.into(), doc, p.all.clone()));
+                    }
+                    Kind::ToolPoseFromPoints => {
+                        let (Some(program), Some(pts)) =
+                            (&p.points, model.ik.as_ref().and_then(|s| s.points))
+                        else {
+                            continue;
+                        };
+                        let names: Vec<&str> =
+                            pts.iter().map(|&i| model.points[i].name.as_str()).collect();
+                        let doc = fill(entry.doc, "").replace("{points}", &names.join(", "));
+                        functions.push(function(entry.name.into(), doc, program.clone()));
+                    }
+                    _ => unreachable!("{:?} is not an IK function", entry.kind),
+                }
+            }
+            // both kinds of motion at the first of their entries, in the model's order
+            Presence::PerMotion if entry.kind == Kind::PoseMotion => {
+                for (motion, program) in model.motions.iter().zip(&motions) {
+                    let entry = table::entry(match motion.law {
+                        MotionLaw::Pose(_) => Kind::PoseMotion,
+                        MotionLaw::Points(_) => Kind::PointsMotion,
+                    });
+                    let doc = fill(entry.doc, &motion.name)
+                        .replace("{duration}", &motion.duration.to_string());
+                    functions.push(Function {
+                        entry,
+                        name: entry.name_for(&motion.name),
+                        doc,
+                        program: program.clone(),
+                    });
+                }
+            }
+            Presence::PerMotion => {}
+        }
+    }
+    Ok(Derived {
+        functions,
+        ik: ik.map(|p| p.ik),
+        constants,
+    })
+}
+
+/// The program of a mechanics entry.
+fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, Vec<Diagnostic>> {
+    let nb = m.tree.bodies.len();
+    let has_tool = nb > 0;
+    let outputs: Vec<ExprId> = match entry.kind {
+        Kind::InverseDynamics => m.inverse_dynamics(),
+        Kind::RigidBodyDynamics => m.rigid_body_dynamics(),
+        Kind::KineticEnergy => vec![m.kinetic_energy()],
+        Kind::PotentialEnergy => vec![m.potential_energy()],
+        Kind::DissipatedPower => vec![m.dissipated_power()],
+        Kind::ExternalPower => vec![m.external_power()],
+        Kind::ForwardKinematics if has_tool => m.body_pose(tool).to_vec(),
+        Kind::BodyPoses => (0..nb).flat_map(|b| m.body_pose(b)).collect(),
+        Kind::Points => {
+            let model = m.model;
+            (model.points.iter())
+                .flat_map(|p| m.point_position(p.body, p.at))
+                .collect()
+        }
+        Kind::BodyTwists => m.body_twists(false).into_iter().flatten().collect(),
+        Kind::Jacobian if has_tool => m.tool_jacobian(tool).into_iter().flatten().collect(),
+        Kind::BodyAccelerations => m.body_twists(true).into_iter().flatten().collect(),
+        Kind::ForwardKinematics | Kind::Jacobian => Vec::new(),
+        k => unreachable!("{k:?} is not a mechanics function"),
+    };
+    let inputs: Vec<VarId> = entry
+        .args
+        .iter()
+        .flat_map(|a| match a {
+            ArgGroup::Time => vec![m.t_var()],
+            ArgGroup::Coordinates => m.q_vars(),
+            ArgGroup::Rates => m.qd_vars(),
+            ArgGroup::Accelerations => m.qdd_vars(),
+            other => unreachable!("mechanics functions take states, not {other:?}"),
+        })
+        .collect();
+    m.g.lower(entry.name, &inputs, &outputs).map_err(|e| {
+        vec![
+            Diagnostic::whole_file(format!(
+                "internal error: `{}` depends on `{}`, which is not one of its inputs",
+                entry.name, e.0
+            ))
+            .help("this is a bug in kidym; please report it with the model file"),
+        ]
+    })
+}

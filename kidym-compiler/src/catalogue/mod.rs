@@ -1,0 +1,19 @@
+//! The function catalogue: which functions a model gets, with what signature, and the
+//! numbers both back ends need.
+//!
+//! - [`table`]: the catalogue itself — name, argument groups, return shape and doc of every
+//!   generated function ([`CATALOGUE`]); a leaf, read by the emitter and the interpreter;
+//! - [`derive`]: each entry paired with its derivation (mechanics, IK, motions), giving the
+//!   model's [`Function`]s;
+//! - [`constants`]: ranges, limits, motors and the IK's constants, computed once.
+//!
+//! Adding a generated function is one entry in [`table`] plus its derivation in
+//! [`derive`]; [`crate::emit`] and [`crate::eval`] handle it from its shape and arguments.
+
+pub mod constants;
+pub mod derive;
+pub mod table;
+
+pub use constants::{Constants, IkConstants};
+pub use derive::{Derived, Function, derive};
+pub use table::{ArgGroup, CATALOGUE, CLOSED_FORM, Dims, Entry, Kind, POINTS_FIT, Presence, Shape};
