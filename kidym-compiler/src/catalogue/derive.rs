@@ -142,9 +142,13 @@ fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, V
         Kind::BodyPoses => (0..nb).flat_map(|b| m.body_pose(b)).collect(),
         Kind::Points => {
             let model = m.model;
-            (model.points.iter())
-                .flat_map(|p| m.point_position(p.body, p.at))
-                .collect()
+            let mut out = Vec::new();
+            for p in &model.points {
+                let v = m.point_position(p.body, p.at);
+                m.g.name3(v, &p.name);
+                out.extend(v);
+            }
+            out
         }
         Kind::BodyTwists => m.body_twists(false).into_iter().flatten().collect(),
         Kind::Jacobian if has_tool => m.tool_jacobian(tool).into_iter().flatten().collect(),

@@ -318,9 +318,69 @@ struct Names {
     slots: Vec<Ident>,
 }
 
+/// Names a slot may not take: the arguments and module items a function body reads after
+/// its `let`s, and the scalar type.
+const RESERVED: &[&str] = &[
+    "t",
+    "q",
+    "qd",
+    "qdd",
+    "pose",
+    "hint",
+    "hints",
+    "points",
+    "S",
+    "RANGES",
+    "POINT_TOLERANCE",
+    "IK_REACH_TOLERANCE",
+    "MAX_ITERATIONS",
+    "forward_kinematics",
+    "jacobian",
+    "tool_pose_from_points",
+];
+
+/// Whether `name` can be a local variable of generated code: an identifier, not a keyword,
+/// not reserved.
+fn usable(name: &str) -> bool {
+    !RESERVED.contains(&name) && syn::parse_str::<Ident>(name).is_ok()
+}
+
 impl Names {
     fn new(p: &Program) -> Self {
-        let taken: HashSet<&str> = p.inputs.iter().map(String::as_str).collect();
+        let mut taken: HashSet<String> = p.inputs.iter().cloned().collect();
+        let mut slots: Vec<Option<Ident>> = vec![None; p.slots as usize];
+        let mut claim = |slots: &mut Vec<Option<Ident>>, k: usize, name: &str| {
+            if slots[k].is_some() || !usable(name) {
+                return;
+            }
+            // a second value of one name (a body's value seen twice) gets a number
+            let mut candidate = name.to_string();
+            let mut n = 2;
+            while taken.contains(&candidate) {
+                candidate = format!("{name}_{n}");
+                n += 1;
+            }
+            slots[k] = Some(ident(&candidate));
+            taken.insert(candidate);
+        };
+        // values the mechanics named: a body's angular velocity, a drive's value, ...
+        for (k, name) in p.slot_names.iter().enumerate() {
+            if let Some(name) = name {
+                claim(&mut slots, k, name);
+            }
+        }
+        // sin/cos of an input read as `s_q1`, `c_q1`.
+        for ins in &p.instrs {
+            if let (Op::SinCos, Arg::Input(k)) = (ins.op, ins.a) {
+                let base = &p.inputs[k as usize];
+                claim(&mut slots, ins.dst as usize, &format!("s_{base}"));
+                claim(&mut slots, ins.dst as usize + 1, &format!("c_{base}"));
+            }
+            if let (Op::Call(f @ (Func::Sin | Func::Cos)), Arg::Input(k)) = (ins.op, ins.a) {
+                let n = format!("{}_{}", &f.name()[..1], p.inputs[k as usize]);
+                claim(&mut slots, ins.dst as usize, &n);
+            }
+        }
         let prefix = ["t", "x", "v", "tmp"]
             .into_iter()
             .find(|pre| {
@@ -330,24 +390,6 @@ impl Names {
                 })
             })
             .unwrap_or("tmp_");
-        let mut slots: Vec<Option<Ident>> = vec![None; p.slots as usize];
-        // sin/cos of an input read as `s_q1`, `c_q1` when those names are free.
-        for ins in &p.instrs {
-            if let (Op::SinCos, Arg::Input(k)) = (ins.op, ins.a) {
-                let base = &p.inputs[k as usize];
-                let (s, c) = (format!("s_{base}"), format!("c_{base}"));
-                if !taken.contains(s.as_str()) && !taken.contains(c.as_str()) {
-                    slots[ins.dst as usize] = Some(ident(&s));
-                    slots[ins.dst as usize + 1] = Some(ident(&c));
-                }
-            }
-            if let (Op::Call(f @ (Func::Sin | Func::Cos)), Arg::Input(k)) = (ins.op, ins.a) {
-                let n = format!("{}_{}", &f.name()[..1], p.inputs[k as usize]);
-                if !taken.contains(n.as_str()) {
-                    slots[ins.dst as usize] = Some(ident(&n));
-                }
-            }
-        }
         // The remaining slots are numbered densely in order of appearance.
         let mut next = 0;
         let slots = slots

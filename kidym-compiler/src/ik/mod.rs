@@ -142,6 +142,7 @@ pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkProgr
     for (name, s) in names.iter().zip(&signs) {
         let sol = solve(&mut g, &arm, &rt, pt, hint, *s);
         let outputs = raw_outputs(&arm, &sol);
+        name_outputs(&mut g, model, &outputs, "");
         let program = g
             .lower(&format!("ik_{name}"), &inputs, &outputs)
             .map_err(internal)?;
@@ -154,7 +155,9 @@ pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkProgr
         let h = g.var(&hint_names[c]);
         let h = g.scale(arm.scale[3], h);
         let sol = solve(&mut g, &arm, &rt, pt, h, *s);
-        all.extend_from_slice(&raw_outputs(&arm, &sol));
+        let outputs = raw_outputs(&arm, &sol);
+        name_outputs(&mut g, model, &outputs, &format!("_{}", names[c]));
+        all.extend_from_slice(&outputs);
     }
     let all_inputs: Vec<VarId> = POSE
         .iter()
@@ -217,6 +220,18 @@ fn raw_outputs(arm: &Arm, sol: &derive::Solution) -> Vec<ExprId> {
         q[c] = sol.q[i];
     }
     q.iter().chain(sol.status.iter()).copied().collect()
+}
+
+/// Names a configuration's outputs after the coordinates and boundaries (`q1`, ...,
+/// `excess_elbow`, `spread_wrist`), with `suffix` (the configuration, in `ik_all`).
+fn name_outputs(g: &mut Graph, model: &Model, outputs: &[ExprId], suffix: &str) {
+    let boundaries = ["shoulder", "elbow", "wrist"];
+    let names = (model.coordinates.iter().map(|c| c.name.clone()))
+        .chain(boundaries.iter().map(|b| format!("excess_{b}")))
+        .chain(boundaries.iter().map(|b| format!("spread_{b}")));
+    for (&e, name) in outputs.iter().zip(names) {
+        g.rename(e, format!("{name}{suffix}"));
+    }
 }
 
 fn internal(e: crate::sym::lower::MissingInput) -> Diagnostic {

@@ -86,9 +86,25 @@ impl Mechanics<'_> {
                     (wr, ar)
                 }
             };
+            let label = self.node_label(k);
+            self.g.name3(omega, &format!("w_{label}"));
+            self.g.name3(alpha, &format!("dw_{label}"));
+            self.g.name3(acc, &format!("a_{label}"));
             out.push(NodeMotion { omega, alpha, acc });
         }
         out
+    }
+
+    /// What a node's values are called in generated code: the first body that moves with
+    /// it (its values are in that body's joint frame), else its coordinate.
+    pub fn node_label(&self, k: usize) -> String {
+        let first = (self.tree.bodies.iter()).position(|b| b.node == Some(k));
+        match first {
+            Some(b) => self.model.bodies[b].name.clone(),
+            None => self.model.coordinates[self.tree.nodes[k].coordinate]
+                .name
+                .clone(),
+        }
     }
 
     /// The given forces of the model, expressed in the frames of the nodes they act on.
@@ -147,7 +163,9 @@ impl Mechanics<'_> {
             .enumerate()
             .map(|(i, t)| {
                 let extra = self.element_terms(i);
-                self.g.add(t, extra)
+                let drive = self.g.add(t, extra);
+                self.g.rename(drive, self.model.drives[i].name.clone());
+                drive
             })
             .collect()
     }
@@ -194,6 +212,11 @@ impl Mechanics<'_> {
                 moment[p] = spatial::vadd(g, s, rxf);
             }
         }
+        for k in 0..n {
+            let label = self.node_label(k);
+            self.g.name3(force[k], &format!("f_{label}"));
+            self.g.name3(moment[k], &format!("n_{label}"));
+        }
         let mut tau = vec![self.g.zero(); self.model.dof()];
         for k in 0..n {
             let node = &self.tree.nodes[k];
@@ -204,6 +227,8 @@ impl Mechanics<'_> {
             let (u, s, c) = (node.axis, node.scale, node.coordinate);
             let d = spatial::dot_const(&mut self.g, u, along);
             tau[c] = self.g.scale(s, d);
+            let drive = &self.model.drives[c].name;
+            self.g.name(tau[c], format!("rigid_{drive}"));
         }
         tau
     }

@@ -34,6 +34,11 @@ impl Mechanics<'_> {
     pub fn body_pose(&mut self, b: usize) -> [ExprId; 7] {
         let at = self.tree.bodies[b];
         let (_, p, q) = self.attachment_frame(at);
+        let body = &self.model.bodies[b].name;
+        self.g.name3(p, &format!("p_{body}"));
+        for (e, c) in q.into_iter().zip(["w", "x", "y", "z"]) {
+            self.g.name(e, format!("o_{body}_{c}"));
+        }
         [p[0], p[1], p[2], q[0], q[1], q[2], q[3]]
     }
 
@@ -89,6 +94,9 @@ impl Mechanics<'_> {
             let conj = [q[0], g.neg(q[1]), g.neg(q[2]), g.neg(q[3])];
             let w = spatial::qmul(g, qd, conj);
             let omega = [g.scale(2.0, w[1]), g.scale(2.0, w[2]), g.scale(2.0, w[3])];
+            let body = &self.model.bodies[b].name;
+            g.name3([d[0], d[1], d[2]], &format!("v_{body}"));
+            g.name3(omega, &format!("omega_{body}"));
             twists.push([d[0], d[1], d[2], omega[0], omega[1], omega[2]]);
         }
         if !accelerations {

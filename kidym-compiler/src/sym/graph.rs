@@ -132,6 +132,9 @@ pub struct Graph {
     index: HashMap<Node, ExprId>,
     var_names: Vec<String>,
     var_index: HashMap<String, VarId>,
+    /// Names of values that have one in the mechanics (a body's angular velocity, a drive's
+    /// value): the emitter calls their slots so. They change nothing else.
+    names: HashMap<ExprId, String>,
 }
 
 // # Arena access
@@ -184,6 +187,37 @@ impl Graph {
     /// Whether `id` is the constant `v`.
     pub fn is_const(&self, id: ExprId, v: f64) -> bool {
         self.const_value(id) == Some(v)
+    }
+}
+
+// # Names of values
+impl Graph {
+    /// Names the value `e` (for the generated code), unless it already has a name or is an
+    /// input or a constant (those are named by their variable or printed as literals).
+    pub fn name(&mut self, e: ExprId, name: impl Into<String>) {
+        if !matches!(self.node(e), Node::Var(_) | Node::Const(_)) {
+            self.names.entry(e).or_insert_with(|| name.into());
+        }
+    }
+
+    /// Names the value `e`, replacing a name it had: for a function's results, which are
+    /// what a reader looks for first.
+    pub fn rename(&mut self, e: ExprId, name: impl Into<String>) {
+        if !matches!(self.node(e), Node::Var(_) | Node::Const(_)) {
+            self.names.insert(e, name.into());
+        }
+    }
+
+    /// Names the components of a 3-vector `base_x`, `base_y`, `base_z`.
+    pub fn name3(&mut self, v: [ExprId; 3], base: &str) {
+        for (e, c) in v.into_iter().zip(["x", "y", "z"]) {
+            self.name(e, format!("{base}_{c}"));
+        }
+    }
+
+    /// The name of value `e`, if it has one.
+    pub fn name_of(&self, e: ExprId) -> Option<&str> {
+        self.names.get(&e).map(String::as_str)
     }
 }
 

@@ -76,6 +76,9 @@ pub struct Program {
     pub outputs: Vec<Arg>,
     /// Number of result slots.
     pub slots: u32,
+    /// The name of each slot's value where the mechanics gave it one
+    /// ([`Graph::name`]); the emitter uses it for the slot's `let`.
+    pub slot_names: Vec<Option<String>>,
 }
 
 /// An output depends on a variable that is not an input of the program.
@@ -103,6 +106,7 @@ impl Graph {
                 instrs: Vec::new(),
                 outputs: Vec::new(),
                 slots: 0,
+                slot_names: Vec::new(),
             });
         };
         let mut live = vec![false; top.0 as usize + 1];
@@ -124,6 +128,14 @@ impl Graph {
         let mut args: HashMap<ExprId, Arg> = HashMap::new();
         let mut instrs = Vec::new();
         let mut slots = 0u32;
+        let mut slot_names: Vec<Option<String>> = Vec::new();
+        let mut named = |slot: u32, id: ExprId| {
+            let k = slot as usize;
+            if slot_names.len() <= k {
+                slot_names.resize(k + 1, None);
+            }
+            slot_names[k] = self.name_of(id).map(str::to_string);
+        };
         for (i, &is_live) in live.iter().enumerate() {
             let id = ExprId(i as u32);
             if !is_live || args.contains_key(&id) {
@@ -157,6 +169,8 @@ impl Graph {
                             });
                             args.insert(s, Arg::Slot(slots));
                             args.insert(c, Arg::Slot(slots + 1));
+                            named(slots, s);
+                            named(slots + 1, c);
                             slots += 2;
                             continue;
                         }
@@ -180,6 +194,7 @@ impl Graph {
                         c: arg(c),
                     });
                     args.insert(id, Arg::Slot(slots));
+                    named(slots, id);
                     slots += 1;
                     continue;
                 }
@@ -192,8 +207,10 @@ impl Graph {
                 c: a,
             });
             args.insert(id, Arg::Slot(slots));
+            named(slots, id);
             slots += 1;
         }
+        slot_names.resize(slots as usize, None);
         Ok(Program {
             name: name.to_string(),
             inputs: inputs
@@ -203,6 +220,7 @@ impl Graph {
             instrs,
             outputs: outputs.iter().map(|o| args[o]).collect(),
             slots,
+            slot_names,
         })
     }
 }
