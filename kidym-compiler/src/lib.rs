@@ -16,7 +16,9 @@
 //!   paired with its derivation, and the constants both back ends need;
 //! - [`emit`]: programs → Rust tokens (what `kidym::model!` expands to);
 //! - [`eval`]: programs → numbers at run time (the interpreter behind the CLI);
-//! - [`reference`]: an independent numeric Newton–Euler over the typed model, for checks.
+//! - `reference` (feature `reference`): an independent numeric Newton–Euler over the typed
+//!   model, for the tests and benchmarks that check the symbolic path; it shares nothing with
+//!   [`sym`] or [`mech`].
 //!
 //! [`compile`] runs the whole pipeline on a model text.
 
@@ -27,6 +29,7 @@ pub mod ik;
 pub mod mech;
 pub mod model;
 pub mod motion;
+#[cfg(feature = "reference")]
 pub mod reference;
 pub mod sym;
 
