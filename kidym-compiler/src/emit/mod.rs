@@ -7,6 +7,9 @@
 
 mod function;
 mod module;
+mod names;
+mod result;
+mod signature;
 
 pub use function::function;
 pub use module::module;

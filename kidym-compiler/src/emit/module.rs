@@ -1,7 +1,9 @@
 //! The generated module of a model.
 
 use super::function::{Context, float, function};
+use crate::catalogue::Constants;
 use crate::compile::Compiled;
+use crate::model::Model;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -47,115 +49,13 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             pub const SOURCE: &str = include_str!(#p);
         }
     });
-    let motion_items = (!m.motions.is_empty()).then(|| {
-        let names: Vec<&str> = m.motions.iter().map(|x| x.name.as_str()).collect();
-        let durations = m.motions.iter().map(|x| float(x.duration));
-        let n = Literal::usize_unsuffixed(names.len());
-        let last = names.len() - 1;
-        let arms = names.iter().enumerate().map(|(i, name)| {
-            let f = format_ident!("motion_{}", name);
-            if i == last {
-                quote!(_ => #f(t))
-            } else {
-                let i = Literal::usize_unsuffixed(i);
-                quote!(#i => #f(t))
-            }
-        });
-        quote! {
-            /// The motions of the model file, in order.
-            pub const MOTIONS: [&str; #n] = [#(#names),*];
-            /// Their durations, s.
-            pub const DURATIONS: [f64; #n] = [#(#durations),*];
-
-            /// One of the model's motions, for the runtime (`kidym::runtime::motion::ToolMotion`).
-            #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-            pub struct Motion(usize);
-
-            /// The motion named `name`.
-            pub fn motion(name: &str) -> Option<Motion> {
-                MOTIONS.iter().position(|m| *m == name).map(Motion)
-            }
-
-            impl #runtime::motion::ToolMotion for Motion {
-                fn duration(&self) -> f64 {
-                    DURATIONS[self.0]
-                }
-                fn pose<S: #runtime::Scalar>(&self, t: S) -> Result<#runtime::Pose<S>, #runtime::ik::IkError> {
-                    match self.0 {
-                        #(#arms,)*
-                    }
-                }
-            }
-        }
-    });
+    let motion_items = motion_items(m, runtime);
     let cx = Context {
         runtime,
         constants: k,
     };
     let functions = c.functions.iter().map(|f| function(f, &cx));
-    let ik_items = k.ik.as_ref().map(|ik| {
-        let names = &ik.configurations;
-        let n = Literal::usize_unsuffixed(names.len());
-        let tol = float(ik.point_tolerance);
-        let iters = Literal::usize_unsuffixed(ik.max_iterations);
-        let reach = float(ik.reach_tolerance);
-        let twins = ik.wrist_twins.iter().map(|t| match *t {
-            Some(i) => {
-                let i = Literal::usize_unsuffixed(i);
-                quote!(Some(#i))
-            }
-            None => quote!(None),
-        });
-        let motors = k.motors.iter().map(|motor| match motor {
-            Some(motor) => {
-                let (g, kt, r) = (float(motor.ratio), float(motor.torque_constant), float(motor.resistance));
-                quote!(Some(#runtime::Motor { ratio: #g, torque_constant: #kt, resistance: #r }))
-            }
-            None => quote!(None),
-        });
-        quote! {
-            /// The configurations of the inverse kinematics, in order.
-            pub const CONFIGURATIONS: [&str; #n] = [#(#names),*];
-            /// Largest disagreement (m) of three given tool points with the rigid tool.
-            pub const POINT_TOLERANCE: f64 = #tol;
-            /// Newton iterations at most, where solutions are refined.
-            pub const MAX_ITERATIONS: usize = #iters;
-            /// Reach margin of the closed-form solution (m); above it a pose is out of reach.
-            pub const IK_REACH_TOLERANCE: f64 = #reach;
-            /// For each configuration, the one with the other wrist branch.
-            pub const WRIST_TWINS: [Option<usize>; #n] = [#(#twins),*];
-            /// Each drive's motor constants, where the model gives them.
-            pub const MOTORS: [Option<#runtime::Motor>; #dof] = [#(#motors),*];
-
-            impl #runtime::ArmModel for Model {
-                fn configuration_count(&self) -> usize {
-                    CONFIGURATIONS.len()
-                }
-                fn configuration_name(&self, i: usize) -> &str {
-                    CONFIGURATIONS[i]
-                }
-                fn wrist_twin(&self, i: usize) -> Option<usize> {
-                    WRIST_TWINS[i]
-                }
-                fn ik_all(&self, pose: &#runtime::Pose<#runtime::Jet>, hints: &[[f64; 6]], out: &mut [Result<[#runtime::Jet; 6], #runtime::ik::IkError>]) {
-                    let h: [[f64; 6]; #n] = core::array::from_fn(|i| hints[i]);
-                    out[..#n].copy_from_slice(&ik_all(pose, &h));
-                }
-                fn range(&self, i: usize) -> Option<(f64, f64)> {
-                    RANGES[i]
-                }
-                fn max_rate(&self, i: usize) -> Option<f64> {
-                    MAX_RATES[i]
-                }
-                fn drive_bound(&self, i: usize) -> Option<f64> {
-                    DRIVE_BOUNDS[i]
-                }
-                fn motor(&self, i: usize) -> Option<#runtime::Motor> {
-                    MOTORS[i]
-                }
-            }
-        }
-    });
+    let ik_items = ik_items(m, k, runtime);
     let doc = format!(
         " Model `{model_name}`, generated by kidym from its model file: {dof} coordinates, {nb} bodies, {} elements.",
         m.drives.len()
@@ -241,4 +141,117 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
             }
         }
     }
+}
+
+/// `MOTIONS`, `DURATIONS` and the `Motion` type, for a model with `[[motion]]`s.
+fn motion_items(m: &Model, runtime: &TokenStream) -> Option<TokenStream> {
+    (!m.motions.is_empty()).then(|| {
+        let names: Vec<&str> = m.motions.iter().map(|x| x.name.as_str()).collect();
+        let durations = m.motions.iter().map(|x| float(x.duration));
+        let n = Literal::usize_unsuffixed(names.len());
+        let last = names.len() - 1;
+        let arms = names.iter().enumerate().map(|(i, name)| {
+            let f = format_ident!("motion_{}", name);
+            if i == last {
+                quote!(_ => #f(t))
+            } else {
+                let i = Literal::usize_unsuffixed(i);
+                quote!(#i => #f(t))
+            }
+        });
+        quote! {
+            /// The motions of the model file, in order.
+            pub const MOTIONS: [&str; #n] = [#(#names),*];
+            /// Their durations, s.
+            pub const DURATIONS: [f64; #n] = [#(#durations),*];
+
+            /// One of the model's motions, for the runtime (`kidym::runtime::motion::ToolMotion`).
+            #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+            pub struct Motion(usize);
+
+            /// The motion named `name`.
+            pub fn motion(name: &str) -> Option<Motion> {
+                MOTIONS.iter().position(|m| *m == name).map(Motion)
+            }
+
+            impl #runtime::motion::ToolMotion for Motion {
+                fn duration(&self) -> f64 {
+                    DURATIONS[self.0]
+                }
+                fn pose<S: #runtime::Scalar>(&self, t: S) -> Result<#runtime::Pose<S>, #runtime::ik::IkError> {
+                    match self.0 {
+                        #(#arms,)*
+                    }
+                }
+            }
+        }
+    })
+}
+
+/// The IK's constants and the `ArmModel` implementation, for a model with `[ik]`.
+fn ik_items(m: &Model, k: &Constants, runtime: &TokenStream) -> Option<TokenStream> {
+    let dof = Literal::usize_unsuffixed(m.dof());
+    k.ik.as_ref().map(|ik| {
+        let names = &ik.configurations;
+        let n = Literal::usize_unsuffixed(names.len());
+        let tol = float(ik.point_tolerance);
+        let iters = Literal::usize_unsuffixed(ik.max_iterations);
+        let reach = float(ik.reach_tolerance);
+        let twins = ik.wrist_twins.iter().map(|t| match *t {
+            Some(i) => {
+                let i = Literal::usize_unsuffixed(i);
+                quote!(Some(#i))
+            }
+            None => quote!(None),
+        });
+        let motors = k.motors.iter().map(|motor| match motor {
+            Some(motor) => {
+                let (g, kt, r) = (float(motor.ratio), float(motor.torque_constant), float(motor.resistance));
+                quote!(Some(#runtime::Motor { ratio: #g, torque_constant: #kt, resistance: #r }))
+            }
+            None => quote!(None),
+        });
+        quote! {
+            /// The configurations of the inverse kinematics, in order.
+            pub const CONFIGURATIONS: [&str; #n] = [#(#names),*];
+            /// Largest disagreement (m) of three given tool points with the rigid tool.
+            pub const POINT_TOLERANCE: f64 = #tol;
+            /// Newton iterations at most, where solutions are refined.
+            pub const MAX_ITERATIONS: usize = #iters;
+            /// Reach margin of the closed-form solution (m); above it a pose is out of reach.
+            pub const IK_REACH_TOLERANCE: f64 = #reach;
+            /// For each configuration, the one with the other wrist branch.
+            pub const WRIST_TWINS: [Option<usize>; #n] = [#(#twins),*];
+            /// Each drive's motor constants, where the model gives them.
+            pub const MOTORS: [Option<#runtime::Motor>; #dof] = [#(#motors),*];
+
+            impl #runtime::ArmModel for Model {
+                fn configuration_count(&self) -> usize {
+                    CONFIGURATIONS.len()
+                }
+                fn configuration_name(&self, i: usize) -> &str {
+                    CONFIGURATIONS[i]
+                }
+                fn wrist_twin(&self, i: usize) -> Option<usize> {
+                    WRIST_TWINS[i]
+                }
+                fn ik_all(&self, pose: &#runtime::Pose<#runtime::Jet>, hints: &[[f64; 6]], out: &mut [Result<[#runtime::Jet; 6], #runtime::ik::IkError>]) {
+                    let h: [[f64; 6]; #n] = core::array::from_fn(|i| hints[i]);
+                    out[..#n].copy_from_slice(&ik_all(pose, &h));
+                }
+                fn range(&self, i: usize) -> Option<(f64, f64)> {
+                    RANGES[i]
+                }
+                fn max_rate(&self, i: usize) -> Option<f64> {
+                    MAX_RATES[i]
+                }
+                fn drive_bound(&self, i: usize) -> Option<f64> {
+                    DRIVE_BOUNDS[i]
+                }
+                fn motor(&self, i: usize) -> Option<#runtime::Motor> {
+                    MOTORS[i]
+                }
+            }
+        }
+    })
 }

@@ -1,0 +1,133 @@
+//! Names of inputs and slots in generated code: the model's names where the mechanics gave
+//! a value one, `s_q1`/`c_q1` for sines and cosines of inputs, numbered temporaries
+//! otherwise.
+
+use crate::sym::{Arg, Func, Op, Program};
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::quote;
+use std::collections::HashSet;
+
+/// An identifier of generated code.
+pub(super) fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+/// Names of inputs and slots in the generated code.
+pub(super) struct Names {
+    inputs: Vec<Ident>,
+    slots: Vec<Ident>,
+}
+
+/// Names a slot may not take: the arguments and module items a function body reads after
+/// its `let`s, and the scalar type.
+const RESERVED: &[&str] = &[
+    "t",
+    "q",
+    "qd",
+    "qdd",
+    "pose",
+    "hint",
+    "hints",
+    "points",
+    "S",
+    "RANGES",
+    "POINT_TOLERANCE",
+    "IK_REACH_TOLERANCE",
+    "MAX_ITERATIONS",
+    "forward_kinematics",
+    "jacobian",
+    "tool_pose_from_points",
+];
+
+/// Whether `name` can be a local variable of generated code: an identifier, not a keyword,
+/// not reserved.
+fn usable(name: &str) -> bool {
+    !RESERVED.contains(&name) && syn::parse_str::<Ident>(name).is_ok()
+}
+
+impl Names {
+    /// The names of `p`'s inputs and slots.
+    pub(super) fn new(p: &Program) -> Self {
+        let mut taken: HashSet<String> = p.inputs.iter().cloned().collect();
+        let mut slots: Vec<Option<Ident>> = vec![None; p.slots as usize];
+        let mut claim = |slots: &mut Vec<Option<Ident>>, k: usize, name: &str| {
+            if slots[k].is_some() || !usable(name) {
+                return;
+            }
+            // a second value of one name (a body's value seen twice) gets a number
+            let mut candidate = name.to_string();
+            let mut n = 2;
+            while taken.contains(&candidate) {
+                candidate = format!("{name}_{n}");
+                n += 1;
+            }
+            slots[k] = Some(ident(&candidate));
+            taken.insert(candidate);
+        };
+        // values the mechanics named: a body's angular velocity, a drive's value, ...
+        for (k, name) in p.slot_names.iter().enumerate() {
+            if let Some(name) = name {
+                claim(&mut slots, k, name);
+            }
+        }
+        // sin/cos of an input read as `s_q1`, `c_q1`.
+        for ins in &p.instrs {
+            if let (Op::SinCos, Arg::Input(k)) = (ins.op, ins.a) {
+                let base = &p.inputs[k as usize];
+                claim(&mut slots, ins.dst as usize, &format!("s_{base}"));
+                claim(&mut slots, ins.dst as usize + 1, &format!("c_{base}"));
+            }
+            if let (Op::Call(f @ (Func::Sin | Func::Cos)), Arg::Input(k)) = (ins.op, ins.a) {
+                let n = format!("{}_{}", &f.name()[..1], p.inputs[k as usize]);
+                claim(&mut slots, ins.dst as usize, &n);
+            }
+        }
+        let prefix = ["t", "x", "v", "tmp"]
+            .into_iter()
+            .find(|pre| {
+                !taken.iter().any(|n| {
+                    n.strip_prefix(pre)
+                        .is_some_and(|r| !r.is_empty() && r.bytes().all(|b| b.is_ascii_digit()))
+                })
+            })
+            .unwrap_or("tmp_");
+        // The remaining slots are numbered densely in order of appearance.
+        let mut next = 0;
+        let slots = slots
+            .into_iter()
+            .map(|s| {
+                s.unwrap_or_else(|| {
+                    next += 1;
+                    ident(&format!("{prefix}{}", next - 1))
+                })
+            })
+            .collect();
+        Names {
+            inputs: p.inputs.iter().map(|n| ident(n)).collect(),
+            slots,
+        }
+    }
+
+    /// The name of slot `i`.
+    pub(super) fn slot(&self, i: u32) -> &Ident {
+        &self.slots[i as usize]
+    }
+
+    /// An operand as an expression.
+    pub(super) fn operand(&self, a: Arg) -> TokenStream {
+        match a {
+            Arg::Slot(i) => {
+                let s = self.slot(i);
+                quote!(#s)
+            }
+            Arg::Input(i) => {
+                let s = &self.inputs[i as usize];
+                quote!(#s)
+            }
+            Arg::Const(c) => {
+                let l = super::function::float(c);
+                quote!(S::cst(#l))
+            }
+        }
+    }
+}
