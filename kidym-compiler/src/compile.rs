@@ -1,34 +1,7 @@
 //! The whole pipeline: model text → validated model → the catalogue's functions.
 
-use crate::catalogue::{self, Constants, Function};
-use crate::model::{self, Diagnostic, Diagnostics, Model};
-
-/// A compiled model: the typed model and its generated functions.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Compiled {
-    /// The validated model.
-    pub model: Model,
-    /// The model file's text (the macro `include_str!`s the file itself).
-    pub source: String,
-    /// The inverse kinematics, if the model has `[ik]`.
-    pub ik: Option<crate::ik::Ik>,
-    /// The numbers both back ends need besides the programs.
-    pub constants: Constants,
-    /// The functions, in the order they are emitted.
-    pub functions: Vec<Function>,
-}
-
-impl Compiled {
-    /// The function named `name`.
-    pub fn function(&self, name: &str) -> Option<&Function> {
-        self.functions.iter().find(|f| f.name == name)
-    }
-
-    /// The index of the tool body, whose pose `forward_kinematics` returns.
-    pub fn tool(&self) -> usize {
-        self.constants.tool
-    }
-}
+use crate::catalogue::{self, Compiled};
+use crate::model::{self, Diagnostic, Diagnostics};
 
 /// Compiles a model text; `file` names it in messages.
 ///

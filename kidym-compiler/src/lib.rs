@@ -34,5 +34,5 @@ pub mod reference;
 pub mod sym;
 
 mod compile;
-pub use catalogue::{ArgGroup, Constants, Function, IkConstants, Shape};
-pub use compile::{Compiled, compile, compile_file};
+pub use catalogue::{ArgGroup, Compiled, Constants, Function, IkConstants, Shape};
+pub use compile::{compile, compile_file};

@@ -1,8 +1,8 @@
 //! The generated module of a model.
 
 use super::function::{Context, float, function};
+use crate::catalogue::Compiled;
 use crate::catalogue::Constants;
-use crate::compile::Compiled;
 use crate::model::Model;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};

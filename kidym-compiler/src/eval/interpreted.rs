@@ -1,7 +1,7 @@
 //! A compiled model run by the interpreter, behind the runtime's `Model` trait.
 
+use crate::catalogue::Compiled;
 use crate::catalogue::{ArgGroup, Constants, Function};
-use crate::compile::Compiled;
 use kidym_runtime::ik::{self, ClosedForm, IkError, PointsFit};
 use kidym_runtime::{Pose, Scalar};
 use std::cell::RefCell;

@@ -1,0 +1,32 @@
+//! A compiled model: what the pipeline hands to both back ends.
+
+use super::constants::Constants;
+use super::derive::Function;
+use crate::model::Model;
+
+/// A compiled model: the typed model and its generated functions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Compiled {
+    /// The validated model.
+    pub model: Model,
+    /// The model file's text (the macro `include_str!`s the file itself).
+    pub source: String,
+    /// The inverse kinematics, if the model has `[ik]`.
+    pub ik: Option<crate::ik::Ik>,
+    /// The numbers both back ends need besides the programs.
+    pub constants: Constants,
+    /// The functions, in the order they are emitted.
+    pub functions: Vec<Function>,
+}
+
+impl Compiled {
+    /// The function named `name`.
+    pub fn function(&self, name: &str) -> Option<&Function> {
+        self.functions.iter().find(|f| f.name == name)
+    }
+
+    /// The index of the tool body, whose pose `forward_kinematics` returns.
+    pub fn tool(&self) -> usize {
+        self.constants.tool
+    }
+}
