@@ -7,8 +7,8 @@
 //! `cargo bench --bench compare`
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use kidym::compare::{Options, compare};
 use kidym::compiler::eval::Interpreted;
-use kidym::runtime::compare::{Options, compare};
 use std::hint::black_box;
 
 kidym::model!("models/welder.toml");

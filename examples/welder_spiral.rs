@@ -5,8 +5,7 @@
 //!
 //! `cargo run --release --example welder_spiral`
 
-use kidym::runtime::compare::{Options, compare};
-use kidym::runtime::report;
+use kidym::compare::{Options, compare, report};
 
 kidym::model!("models/welder.toml");
 

@@ -12,16 +12,22 @@
 //! assert!((tau[1] - 31.6399).abs() < 1e-4); // the Robotics Toolbox's gravity load
 //! ```
 //!
-//! The same compiler, as a library ([`compiler`], with the `cli` feature), feeds the
-//! interpreter behind the `kidym` command-line tool.
+//! With the `std` feature (a default), [`compare`] carries a tool motion out in every
+//! configuration of an arm side by side — work, energy, feasibility, the configuration a
+//! criterion selects — and reports it as a table, JSON or CSV. The same compiler, as a
+//! library ([`compiler`], with the `cli` feature), feeds the interpreter behind the `kidym`
+//! command-line tool.
 #![no_std]
 
-#[cfg(feature = "std")]
-extern crate std;
-
 pub use kidym_macros::model;
-/// The runtime: scalars, poses, the `Model` trait.
+/// The `no_std` runtime: scalars and jets, poses, the `Model` and `ArmModel` traits, IK
+/// finishing, tool motions, quadrature.
 pub use kidym_runtime as runtime;
+
+/// Every configuration side by side along a tool motion, and its reports (table, JSON, CSV);
+/// with the `std` feature (a default).
+#[cfg(feature = "std")]
+pub use kidym_compare as compare;
 
 /// The compiler as a library (model files, symbolic engine, emission, interpreter).
 #[cfg(feature = "cli")]

@@ -94,7 +94,7 @@ fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> 
         Diagnostic::new(format!("motion `{}` needs [ik]", m.name), m.span.clone())
     })?;
     for k in 0..CHECKS {
-        let t = kidym_runtime::compare::sample_time(k, CHECKS, m.duration);
+        let t = kidym_runtime::quadrature::sample_time(k, CHECKS, m.duration);
         let bad = |what: &str| {
             Diagnostic::new(format!("motion `{}` is not defined at t = {t} s", m.name), m.span.clone())
                 .label(format!("{what} is not a finite number there"))

@@ -1,4 +1,4 @@
-//! The runtime side of kidym.
+//! The `no_std` core of kidym's runtime.
 //!
 //! Generated model modules (from `kidym::model!`) and the interpreter of the `kidym` CLI
 //! both compute through the items here:
@@ -6,28 +6,26 @@
 //! - [`Scalar`]: the number type of every generated function — `f64`, or a jet that also
 //!   carries time derivatives;
 //! - [`Pose`] and [`Twist`]: what kinematic functions return;
-//! - [`Model`]: the object-safe interface every generated model (and the interpreter)
-//!   implements, so that the runtime can drive any model;
-//! - [`compare`]: every configuration of an arm side by side along a tool motion — work,
-//!   energy, feasibility, the selected configuration (with `std`; its quadrature without);
-//! - `report` (with `std`): the comparison as a table, JSON and CSV.
+//! - [`Model`] and [`ArmModel`]: the object-safe interfaces every generated model (and the
+//!   interpreter) implements, so that code on top can drive any model;
+//! - [`ik`]: finishing a closed-form inverse kinematics solution, its Newton refinement and
+//!   continuity along a motion;
+//! - [`motion`]: the tool motion trait ([`motion::ToolMotion`]);
+//! - [`quadrature`]: composite Simpson on equally spaced samples, and the sample times.
 //!
-//! The crate is `#![no_std]` unless the `std` feature is on; nothing outside `compare` and
-//! `report` allocates.
+//! The crate is `#![no_std]` without a feature to change that: nothing here allocates or
+//! needs an operating system, and the math is `libm`'s. The side-by-side comparison of
+//! configurations along a motion and its reports, which allocate and write files, are the
+//! `kidym-compare` crate (`kidym::compare`).
 #![no_std]
 #![warn(missing_docs)]
 
-#[cfg(feature = "std")]
-extern crate std;
-
-pub mod compare;
 pub mod ik;
 mod jet;
 mod model;
 pub mod motion;
 mod pose;
-#[cfg(feature = "std")]
-pub mod report;
+pub mod quadrature;
 mod scalar;
 
 pub use jet::Jet;

@@ -193,7 +193,7 @@ fn joint_ranges_rate_limits_and_drive_bounds_make_configurations_infeasible() {
         },
     );
     // (limits, its bound, the quantity it bounds at sample j, what the reason names)
-    type Pick = fn(&kidym::runtime::compare::Samples, usize) -> f64;
+    type Pick = fn(&kidym::compare::Samples, usize) -> f64;
     let cases: [(&str, f64, Pick, &str); 3] = [
         (
             "q2 = { range = [-2.7, 2.7] }",

@@ -1,4 +1,4 @@
-//! The side-by-side comparison of configurations (`kidym::runtime::compare`) on the welder:
+//! The side-by-side comparison of configurations (`kidym::compare`) on the welder:
 //! the work–energy balance, the quadrature's order, feasibility, selection, the reports, and
 //! the generated model and the interpreter agreeing bit for bit.
 #![cfg(feature = "cli")]
@@ -8,13 +8,11 @@ mod feasibility;
 mod reports;
 mod singular;
 
+use kidym::compare::{Comparison, Criterion, Options, Reason, Selection, compare, report};
 use kidym::compiler::eval::Interpreted;
-use kidym::runtime::compare::{
-    Comparison, Criterion, Options, Reason, Selection, compare, quadrature,
-};
 use kidym::runtime::ik::{Boundary, IkError};
 use kidym::runtime::motion::FnMotion;
-use kidym::runtime::{ArmModel, Jet, Model, Pose, Scalar, report};
+use kidym::runtime::{ArmModel, Jet, Model, Pose, Scalar, quadrature};
 
 kidym::model!("models/welder.toml");
 

@@ -12,7 +12,7 @@ fn law_work(a: [f64; 6], b: [f64; 6], duration: f64, n: usize) -> f64 {
     let h = duration / (n - 1) as f64;
     let powers: Vec<f64> = (0..n)
         .map(|k| {
-            let t = kidym::runtime::compare::sample_time(k, n, duration);
+            let t = kidym::runtime::quadrature::sample_time(k, n, duration);
             let q = law(a, b, duration, Jet::variable(t));
             let m =
                 welder::inverse_dynamics(t, &q.map(|x| x.v), &q.map(|x| x.d1), &q.map(|x| x.d2));
@@ -28,11 +28,7 @@ fn angle(d: f64) -> f64 {
 }
 
 /// The configuration whose first sample is the joint vector `a` (to `tol`, modulo turns).
-fn starting_at<'c>(
-    c: &'c Comparison,
-    a: &[f64; 6],
-    tol: f64,
-) -> &'c kidym::runtime::compare::Configuration {
+fn starting_at<'c>(c: &'c Comparison, a: &[f64; 6], tol: f64) -> &'c kidym::compare::Configuration {
     c.configurations
         .iter()
         .find(|k| {
@@ -236,7 +232,7 @@ fn a_motion_from_the_straight_wrist_without_the_twin_configurations() {
         };
         let c = compare(&model, &motion, &options);
         let end = joints(Jet::variable(duration));
-        let matches = |s: &kidym::runtime::compare::Samples| {
+        let matches = |s: &kidym::compare::Samples| {
             let last = &s.q[6 * (s.len() - 1)..];
             s.len() == c.samples && (0..6).all(|i| angle(last[i] - end[i].v).abs() < 1e-9)
         };

@@ -1,10 +1,9 @@
 //! `kidym run`: every configuration of a model side by side along one of its motions.
 
 use crate::{Failure, load};
+use kidym::compare::{Criterion, Options, Selection, compare, report};
 use kidym::compiler::eval::Interpreted;
 use kidym::runtime::ArmModel as _;
-use kidym::runtime::compare::{Criterion, Options, Selection, compare};
-use kidym::runtime::report;
 use std::io::IsTerminal as _;
 use std::path::Path;
 

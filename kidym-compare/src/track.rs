@@ -1,13 +1,10 @@
 //! One configuration followed along the motion: choosing its joints at each sample,
 //! the feasibility checks, and the running sums of its measures.
 
-use super::quadrature::simpson_factor;
-use super::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
-use crate::ik::{self, IkError};
-use crate::{ArmModel, Jet, Motor};
-use std::format;
-use std::string::ToString;
-use std::vec::Vec;
+use crate::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
+use kidym_runtime::ik::{self, IkError};
+use kidym_runtime::quadrature::simpson_factor;
+use kidym_runtime::{ArmModel, Jet, Motor};
 
 /// The largest step (rad) of a joint between two samples that its rates leave unexplained,
 /// `|q_k − q_{k−1} − h (q̇_k + q̇_{k−1}) / 2|` (the trapezoid rule's error, `O(h³)` on a

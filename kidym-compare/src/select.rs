@@ -1,7 +1,6 @@
 //! Selection of one configuration by a criterion.
 
-use super::{Configuration, Criterion, Measures, Selection};
-use std::vec::Vec;
+use crate::{Configuration, Criterion, Measures, Selection};
 
 impl Criterion {
     /// The number this criterion minimises for a configuration's measures: `|total work|`,
@@ -53,8 +52,6 @@ pub fn select(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::string::String;
-    use std::vec;
 
     fn config(total: f64, drawn: f64) -> Configuration {
         config_with_rate(total, drawn, 1.0)

@@ -20,11 +20,10 @@
 //! most a hundredth of the motion: the rebuilt accelerations are then good to ~1e-6, the
 //! rates and values to ~1e-10 — on one sample, which the quadrature weighs by `h`.
 
-use super::track::Solution;
-use crate::ik;
-use crate::motion::ToolMotion;
-use crate::{ArmModel, Jet};
-use std::vec::Vec;
+use crate::track::Solution;
+use kidym_runtime::ik;
+use kidym_runtime::motion::ToolMotion;
+use kidym_runtime::{ArmModel, Jet};
 
 /// The middle wrist angle (rad) at `t ± δ` that fixes `δ`.
 pub const SIDE_ANGLE: f64 = 1e-3;
@@ -92,7 +91,7 @@ impl Sides {
                 return None;
             }
             let placeholder = Err(ik::IkError::NotFinite);
-            let mut out = std::vec![placeholder; model.configuration_count()];
+            let mut out = vec![placeholder; model.configuration_count()];
             model.ik_all(&pose, hints, &mut out);
             Some(out)
         };

@@ -1,19 +1,18 @@
 //! What a comparison produces: per configuration its measures or why it is infeasible, the
 //! selection, and (on request) the sampled laws.
 
-use super::Criterion;
-use crate::ik::IkError;
+use crate::Criterion;
 use crate::report::Sig;
 use core::fmt;
-use std::string::String;
-use std::vec::Vec;
+use kidym_runtime::ik::IkError;
+use kidym_runtime::quadrature::sample_time;
 
-/// The result of [`compare`](super::compare): every configuration followed, side by side.
+/// The result of [`compare`](crate::compare): every configuration followed, side by side.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Comparison {
     /// The model's name.
     pub model: String,
-    /// The motion's name ([`Options::label`](super::Options::label)), if given.
+    /// The motion's name ([`Options::label`](crate::Options::label)), if given.
     pub motion: Option<String>,
     /// The motion's duration `T`, s.
     pub duration: f64,
@@ -32,7 +31,7 @@ pub struct Comparison {
     pub criterion_used: Criterion,
     /// Remarks on the comparison as a whole (a criterion that fell back, ...).
     pub notes: Vec<String>,
-    /// The configurations followed, in the order of [`Options::configurations`](super::Options::configurations).
+    /// The configurations followed, in the order of [`Options::configurations`](crate::Options::configurations).
     pub configurations: Vec<Configuration>,
     /// The configuration the criterion selects among the feasible ones.
     pub selection: Selection,
@@ -75,18 +74,6 @@ impl Comparison {
     }
 }
 
-/// The time of sample `k` of `n` over `[0, T]`: `k T / (N − 1)`, exactly `T` at
-/// `k = N − 1` (and finite for every finite `T`: the
-/// product `k T` may overflow where the sample time does not).
-pub fn sample_time(k: usize, n: usize, duration: f64) -> f64 {
-    let kt = k as f64 * duration;
-    if kt.is_finite() {
-        kt / (n - 1) as f64
-    } else {
-        duration * (k as f64 / (n - 1) as f64)
-    }
-}
-
 /// One configuration along the motion.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Configuration {
@@ -102,7 +89,7 @@ pub struct Configuration {
     /// Where its joint path continued in the other wrist branch (the wrist singularity,
     /// `q5 = 0`, crossed), in order of time.
     pub crossings: Vec<Crossing>,
-    /// Its sampled laws, if [`Options::keep_samples`](super::Options::keep_samples): every
+    /// Its sampled laws, if [`Options::keep_samples`](crate::Options::keep_samples): every
     /// sample, or for an infeasible configuration those before the one where it failed.
     pub samples: Option<Samples>,
 }
@@ -260,7 +247,7 @@ pub enum Reason {
         bound: f64,
     },
     /// The joint path jumped between two samples by more than its rates explain (by more
-    /// than [`JUMP_TOLERANCE`](super::JUMP_TOLERANCE)): a near-singular swing the samples
+    /// than [`JUMP_TOLERANCE`](crate::JUMP_TOLERANCE)): a near-singular swing the samples
     /// do not resolve.
     Jump {
         /// The coordinate's name.
@@ -269,7 +256,7 @@ pub enum Reason {
         by: f64,
     },
     /// A joint's rate changed between two samples by more than its accelerations explain
-    /// (by more than [`KINK_TOLERANCE`](super::KINK_TOLERANCE) and than `h max |q̈|`): a kink
+    /// (by more than [`KINK_TOLERANCE`](crate::KINK_TOLERANCE) and than `h max |q̈|`): a kink
     /// in the joint law, which takes an impulsive drive moment — a corner in the tool law,
     /// or a singular boundary touched between samples.
     Kink {

@@ -1,20 +1,17 @@
 //! Reports of a [`Comparison`]: a text table in the layout of the paper's Table 1, one JSON
 //! document, and CSV files of the sampled laws.
 
-use crate::compare::quadrature::cumulative_simpson;
-use crate::compare::{Comparison, Configuration, Measures, Selection};
+use crate::{Comparison, Configuration, Measures, Selection};
 use core::fmt::{self, Write as _};
+use kidym_runtime::quadrature::cumulative_simpson;
 use std::io;
 use std::path::Path;
-use std::string::{String, ToString};
-use std::vec::Vec;
-use std::{format, vec};
 
 /// A number with 6 significant digits, trailing zeros dropped, in exponent form below 1e-4
 /// and from 1e6 on (as C's `%g`): compact and as precise as the paper's table.
 ///
 /// ```
-/// use kidym_runtime::report::Sig;
+/// use kidym_compare::report::Sig;
 /// assert_eq!(Sig(0.6881824).to_string(), "0.688182");
 /// assert_eq!(Sig(-23.03891).to_string(), "-23.0389");
 /// assert_eq!(Sig(10.191).to_string(), "10.191");
@@ -439,7 +436,7 @@ pub fn csv(c: &Comparison, k: &Configuration) -> Option<String> {
 }
 
 /// Writes [`csv`] of every configuration whose samples were kept
-/// ([`Options::keep_samples`](crate::compare::Options::keep_samples); an infeasible one
+/// ([`Options::keep_samples`](crate::Options::keep_samples); an infeasible one
 /// up to the sample before it failed) to `dir/<name>.csv`, creating `dir` if needed.
 /// Configurations without samples are skipped.
 pub fn write_csv(c: &Comparison, dir: &Path) -> io::Result<()> {

@@ -1,14 +1,21 @@
-//! Every configuration side by side along a tool motion: joint laws, driving moments, their
-//! work and further energy measures, feasibility, and the configuration a criterion selects —
-//! the paper's "replicate" and its steps 6–8.
+//! Every configuration of an arm side by side along a tool motion: joint laws, driving
+//! moments, their work and further energy measures, feasibility, and the configuration a
+//! criterion selects — the paper's "replicate" and its steps 6–8 — and its reports.
 //!
-//! `compare` (with the `std` feature) makes one pass over time. At each sample it evaluates
-//! the tool pose on jets, solves the inverse kinematics of every configuration at once (exact
-//! joint rates and accelerations, no differencing), runs the inverse dynamics of each
-//! configuration being followed and accumulates the integrals by composite Simpson
-//! ([`quadrature`], order 4; without `std` only the quadrature is here).
-//! A configuration that cannot carry the motion out is marked infeasible with the time and
-//! the reason, and the others go on.
+//! This is the std half of kidym's runtime. It drives any model through the traits of the
+//! `no_std` core, [`kidym_runtime`] ([`ArmModel`](kidym_runtime::ArmModel) for the inverse
+//! kinematics and dynamics, [`ToolMotion`](kidym_runtime::motion::ToolMotion) for the
+//! motion), so a generated model and the interpreter of the `kidym` CLI compare alike; it
+//! allocates (one [`Comparison`] per run, the samples on request) and writes files, which
+//! the core does not. The `kidym` crate re-exports it as `kidym::compare`.
+//!
+//! [`compare`] makes one pass over time. At each sample it evaluates the tool pose on jets,
+//! solves the inverse kinematics of every configuration at once (exact joint rates and
+//! accelerations, no differencing), runs the inverse dynamics of each configuration being
+//! followed and accumulates the integrals by composite Simpson
+//! ([`kidym_runtime::quadrature`], order 4). A configuration that cannot carry the motion
+//! out is marked infeasible with the time and the reason, and the others go on. [`report`]
+//! turns the result into a table, a JSON document and CSV files.
 //!
 //! # The measures
 //! For a configuration with drive values `M_i(t)` and joint rates `q̇_i(t)`, the drive
@@ -17,7 +24,7 @@
 //! - energy drawn without regeneration, `∫ Σ_i max(p_i, 0) dt`: each drive pays for the
 //!   power it delivers and gets nothing back for the power it absorbs;
 //! - absolute energy, `∫ Σ_i |p_i| dt`;
-//! - electrical energy drawn (where every drive has a [`Motor`](crate::Motor)): the motor
+//! - electrical energy drawn (where every drive has a [`Motor`](kidym_runtime::Motor)): the motor
 //!   current `i_i = M_i / (G_i k_i)` (joint torque over gear ratio and torque constant), the
 //!   copper loss `R_i i_i²`, the electrical power `p_i + R_i i_i²`, and the energy drawn from
 //!   the supply `∫ Σ_i max(p_i + R_i i_i², 0) dt` — each drive's amplifier draws on its own,
@@ -40,38 +47,27 @@
 //!
 //! # Example
 //! ```
-//! # #[cfg(feature = "std")] {
-//! use kidym_runtime::compare::{Criterion, Options};
+//! use kidym_compare::{Criterion, Options};
 //! let options = Options { samples: 2001, criterion: Criterion::EnergyDrawn, ..Options::default() };
 //! assert_eq!(options.samples(), 2001);
 //! assert_eq!("energy-drawn".parse::<Criterion>(), Ok(Criterion::EnergyDrawn));
-//! # }
 //! ```
 //! (`compare` itself needs a model: see the tests of the `kidym` package.)
 
-pub mod quadrature;
+#![warn(missing_docs)]
 
-#[cfg(feature = "std")]
 mod outcome;
-#[cfg(feature = "std")]
 mod pass;
-#[cfg(feature = "std")]
+pub mod report;
 mod select;
-#[cfg(feature = "std")]
 mod singular;
-#[cfg(feature = "std")]
 mod track;
 
-#[cfg(feature = "std")]
 pub use outcome::{
     Comparison, Configuration, Crossing, Infeasibility, Measures, Reason, Samples, Selection,
-    sample_time,
 };
-#[cfg(feature = "std")]
 pub use pass::compare;
-#[cfg(feature = "std")]
 pub use select::select;
-#[cfg(feature = "std")]
 pub use track::{JUMP_TOLERANCE, KINK_TOLERANCE};
 
 use core::fmt;
@@ -183,7 +179,6 @@ impl core::str::FromStr for Criterion {
 }
 
 /// How to compare.
-#[cfg(feature = "std")]
 #[derive(Clone, Debug)]
 pub struct Options {
     /// The number of samples over `[0, T]`, ends included: `t_k = k T / (N − 1)`. Composite
@@ -195,22 +190,21 @@ pub struct Options {
     pub criterion: Criterion,
     /// The configurations to follow (numbers as in `ArmModel::configuration_name`, in the
     /// order to report them); `None`: all.
-    pub configurations: Option<std::vec::Vec<usize>>,
+    pub configurations: Option<Vec<usize>>,
     /// Whether to keep the sampled joint laws and drive values of every configuration (an
-    /// infeasible one up to the sample before it failed), for export: `report::write_csv`.
+    /// infeasible one up to the sample before it failed), for export: [`report::write_csv`].
     /// They take `4 × 6 × samples` numbers per configuration. Default `false`.
     pub keep_samples: bool,
     /// Two configurations tie when their criterion values differ by at most this, relative
     /// to the larger. Default `1e-9`.
     pub tie_tolerance: f64,
     /// The motion's name, for the reports (`None`: unnamed).
-    pub label: Option<std::string::String>,
+    pub label: Option<String>,
     /// Called with (samples done, samples in all) every hundredth of the way, for a
     /// progress display (`None`: no calls).
     pub progress: Option<fn(usize, usize)>,
 }
 
-#[cfg(feature = "std")]
 impl Default for Options {
     fn default() -> Self {
         Options {
@@ -225,11 +219,10 @@ impl Default for Options {
     }
 }
 
-#[cfg(feature = "std")]
 impl Options {
     /// The number of samples used: [`Options::samples`] made odd and at least 3.
     pub fn samples(&self) -> usize {
-        quadrature::odd_samples(self.samples)
+        kidym_runtime::quadrature::odd_samples(self.samples)
     }
 }
 
@@ -244,14 +237,10 @@ mod tests {
         }
         assert_eq!("Total_Work".parse::<Criterion>(), Ok(Criterion::TotalWork));
         assert_eq!("work".parse::<Criterion>(), Err(UnknownCriterion));
-        #[cfg(feature = "std")]
-        {
-            use std::string::ToString;
-            assert!(
-                UnknownCriterion
-                    .to_string()
-                    .ends_with("electrical, peak-drive, peak-rate")
-            );
-        }
+        assert!(
+            UnknownCriterion
+                .to_string()
+                .ends_with("electrical, peak-drive, peak-rate")
+        );
     }
 }

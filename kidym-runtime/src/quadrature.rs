@@ -1,7 +1,9 @@
-//! Composite Simpson quadrature on equally spaced samples of an exactly known integrand.
+//! Composite Simpson quadrature on equally spaced samples of an exactly known integrand, and
+//! the sample times it is taken at.
 //!
-//! The comparison samples the drive powers `M_i(t) q̇_i(t)` exactly (joint rates come from
-//! jets, not from differences), so the only error of the work is the quadrature's. Composite
+//! The comparison (`kidym-compare`) samples the drive powers `M_i(t) q̇_i(t)` exactly (joint
+//! rates come from jets, not from differences), so the only error of the work is the
+//! quadrature's. Composite
 //! Simpson on `n` samples (`n − 1` intervals, an even number) has order 4: for an integrand
 //! with a continuous fourth derivative the error is `−(b − a) h⁴ f⁗(ξ) / 180`, so halving
 //! the step divides it by 16 ([`simpson`]'s example shows it).
@@ -12,7 +14,7 @@
 /// 4 at odd and 2 at even inner indices. `n` must be odd (an even number of intervals).
 ///
 /// ```
-/// use kidym_runtime::compare::quadrature::simpson_factor;
+/// use kidym_runtime::quadrature::simpson_factor;
 /// let w: Vec<f64> = (0..5).map(|k| simpson_factor(k, 5)).collect();
 /// assert_eq!(w, [1.0, 4.0, 2.0, 4.0, 1.0]);
 /// ```
@@ -35,7 +37,7 @@ pub fn simpson_factor(k: usize, n: usize) -> f64 {
 /// stays 4, but cubics are no longer exact); two samples give the trapezoid, fewer give 0.
 ///
 /// ```
-/// use kidym_runtime::compare::quadrature::simpson;
+/// use kidym_runtime::quadrature::simpson;
 /// // ∫₀^π sin t dt = 2; the error shrinks 16-fold as the step halves.
 /// let sampled = |n: usize| {
 ///     let h = core::f64::consts::PI / (n - 1) as f64;
@@ -76,7 +78,7 @@ pub fn simpson(f: &[f64], h: f64) -> f64 {
 /// `out` must be as long as `f`.
 ///
 /// ```
-/// use kidym_runtime::compare::quadrature::{cumulative_simpson, simpson};
+/// use kidym_runtime::quadrature::{cumulative_simpson, simpson};
 /// let f: Vec<f64> = (0..7).map(|k| (k as f64).powi(2)).collect(); // t² at t = 0..6
 /// let mut c = [0.0; 7];
 /// cumulative_simpson(&f, 1.0, &mut c);
@@ -119,12 +121,31 @@ pub fn cumulative_simpson(f: &[f64], h: f64, out: &mut [f64]) {
 /// (composite Simpson needs an even number of intervals) — an even request is rounded up.
 ///
 /// ```
-/// use kidym_runtime::compare::quadrature::odd_samples;
+/// use kidym_runtime::quadrature::odd_samples;
 /// assert_eq!((odd_samples(1000), odd_samples(1001), odd_samples(0)), (1001, 1001, 3));
 /// ```
 pub fn odd_samples(requested: usize) -> usize {
     let n = requested.max(3);
     if n.is_multiple_of(2) { n + 1 } else { n }
+}
+
+/// The time of sample `k` of `n` over `[0, T]`: `k T / (N − 1)`, exactly `T` at
+/// `k = N − 1` (and finite for every finite `T`: the
+/// product `k T` may overflow where the sample time does not). The comparison and the
+/// compiler's checks of a motion sample at these times.
+///
+/// ```
+/// use kidym_runtime::quadrature::sample_time;
+/// assert_eq!((sample_time(0, 5, 2.0), sample_time(2, 5, 2.0), sample_time(4, 5, 2.0)), (0.0, 1.0, 2.0));
+/// assert_eq!(sample_time(2, 3, f64::MAX), f64::MAX);
+/// ```
+pub fn sample_time(k: usize, n: usize, duration: f64) -> f64 {
+    let kt = k as f64 * duration;
+    if kt.is_finite() {
+        kt / (n - 1) as f64
+    } else {
+        duration * (k as f64 / (n - 1) as f64)
+    }
 }
 
 #[cfg(test)]

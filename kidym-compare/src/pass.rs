@@ -1,15 +1,12 @@
 //! The one pass over time that follows every configuration side by side.
 
-use super::outcome::sample_time;
-use super::singular::{self, Sides};
-use super::track::{Context, DOF, Solution, Track};
-use super::{Comparison, Configuration, Criterion, Options, Reason, select};
-use crate::ik::{Boundary, IkError};
-use crate::motion::ToolMotion;
-use crate::{ArmModel, Jet, Motor};
-use std::format;
-use std::string::ToString;
-use std::vec::Vec;
+use crate::singular::{self, Sides};
+use crate::track::{Context, DOF, Solution, Track};
+use crate::{Comparison, Configuration, Criterion, Options, Reason, select};
+use kidym_runtime::ik::{Boundary, IkError};
+use kidym_runtime::motion::ToolMotion;
+use kidym_runtime::quadrature::sample_time;
+use kidym_runtime::{ArmModel, Jet, Motor};
 
 /// Follows every configuration of `model` (or those in [`Options::configurations`]) along
 /// `motion` in one pass over time, and selects one by [`Options::criterion`].
@@ -17,13 +14,13 @@ use std::vec::Vec;
 /// At each sample `t_k = k T / (N − 1)`: the pose on jets `motion.pose(Jet::variable(t_k))`;
 /// one `ik_all` for all configurations, each with its previous joint vector as the hint;
 /// for each configuration followed, from the second sample on, whichever of its own branch's
-/// solution and its wrist twin's is nearest to its previous sample ([`ik::nearest`](crate::ik::nearest)), so a
-/// path through the wrist singularity stays continuous (a [`Crossing`](super::Crossing) records the switch);
+/// solution and its wrist twin's is nearest to its previous sample ([`ik::nearest`](kidym_runtime::ik::nearest)), so a
+/// path through the wrist singularity stays continuous (a [`Crossing`](crate::Crossing) records the switch);
 /// `q`, `q̇`, `q̈` are the jet's value and derivatives. Then the drive values
 /// `model.inverse_dynamics(t, q, q̇, q̈)`, the powers `M_i q̇_i`, the dissipated and
 /// external powers, and — at the first and last sample — the kinetic and potential energy.
 /// The integrals are composite Simpson on these exact samples (order 4, see
-/// [`quadrature`](super::quadrature)).
+/// [`quadrature`](kidym_runtime::quadrature)).
 ///
 /// A sample exactly on the wrist singularity, where the pose fixes only the sum of the
 /// outer wrist angles, is rebuilt from the IK just before and after it (see
@@ -31,8 +28,8 @@ use std::vec::Vec;
 ///
 /// A configuration becomes infeasible at the first sample where the motion gives no finite
 /// pose, its IK fails (out of reach, singular with unbounded rates), its path jumps
-/// ([`JUMP_TOLERANCE`](super::JUMP_TOLERANCE)) or its rates do
-/// ([`KINK_TOLERANCE`](super::KINK_TOLERANCE)), a coordinate leaves
+/// ([`JUMP_TOLERANCE`](crate::JUMP_TOLERANCE)) or its rates do
+/// ([`KINK_TOLERANCE`](crate::KINK_TOLERANCE)), a coordinate leaves
 /// its range or exceeds its rate limit, a drive exceeds its bound, or the model gives a
 /// non-finite number; the others continue. Nothing allocates per sample unless
 /// [`Options::keep_samples`] is set.
@@ -81,7 +78,7 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         keep: options.keep_samples,
         duration,
     };
-    let starts = std::vec![[0.0; DOF]; followed.len()];
+    let starts = vec![[0.0; DOF]; followed.len()];
     let mut tracks = follow(model, motion, &cx, &followed, &starts, options.progress);
     // A path that left a range wider than a turn may fit it from another starting turn of
     // that joint (−π and π are the same posture): such configurations are followed again
@@ -168,7 +165,7 @@ fn follow<M: ArmModel, P: ToolMotion>(
             tr.fail(0.0, Reason::Duration(duration));
         }
     }
-    let mut hints = std::vec![[0.0; DOF]; count];
+    let mut hints = vec![[0.0; DOF]; count];
     for (&c, s) in followed.iter().zip(starts) {
         hints[c] = *s;
     }
@@ -176,7 +173,7 @@ fn follow<M: ArmModel, P: ToolMotion>(
         iterations: 0,
         residual: f64::INFINITY,
     };
-    let mut out: Vec<Solution> = std::vec![Err(placeholder); count];
+    let mut out: Vec<Solution> = vec![Err(placeholder); count];
     let every = (n / 100).max(1);
     for k in 0..n {
         if let Some(report) = progress
