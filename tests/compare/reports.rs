@@ -65,11 +65,21 @@ fn reports_table_json_and_csv() {
     assert_eq!(json["motion"], "tour");
     assert_eq!(json["samples"], 101);
     assert_eq!(json["criterion"], "total-work");
-    for (j, k) in json["configurations"]
+    // the text of each configuration's `potential_end`, in order
+    let potential_end: Vec<&str> = text
+        .match_indices("\"potential_end\": ")
+        .map(|(at, key)| {
+            let rest = &text[at + key.len()..];
+            &rest[..rest.find(',').unwrap()]
+        })
+        .collect();
+    assert_eq!(potential_end.len(), c.configurations.len());
+    for ((j, k), num) in json["configurations"]
         .as_array()
         .unwrap()
         .iter()
         .zip(&c.configurations)
+        .zip(potential_end)
     {
         let m = k.measures.as_ref().unwrap();
         assert_eq!(j["name"], k.name.as_str());
@@ -77,14 +87,17 @@ fn reports_table_json_and_csv() {
         assert!(close(&j["work"]["M3"], m.work[2]));
         assert!(close(&j["peak_rate"]["q6"], m.peak_rate[5]));
         assert!(close(&j["potential_end"], m.potential_end));
-        // full precision: the shortest text that reads back to the same f64 (serde_json's
-        // default parser may miss by an ulp; Rust's `str::parse` does not)
-        let num = format!("{:?}", m.potential_end);
+        // full precision: the text reads back to the same f64 (serde_json's default parser
+        // may miss by an ulp; Rust's `str::parse` does not), and it is the shortest such
+        // text: the significant digits of Rust's shortest round-trip form
         assert_eq!(
             num.parse::<f64>().unwrap().to_bits(),
             m.potential_end.to_bits()
         );
-        assert!(text.contains(&format!("\"potential_end\": {num},")));
+        assert_eq!(
+            significant_digits(num),
+            significant_digits(&format!("{:?}", m.potential_end))
+        );
         assert!(j["electrical"].is_null() && j["reason"].is_null());
     }
     let selected = json["selected"].as_str().unwrap();
@@ -116,6 +129,14 @@ fn reports_table_json_and_csv() {
         assert!((last[w3] - m.work[2]).abs() < 1e-12 * m.energy_absolute);
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The significant digits of a decimal number's text: no sign, point, exponent, or leading
+/// and trailing zeros.
+fn significant_digits(num: &str) -> String {
+    let mantissa = num.split(['e', 'E']).next().unwrap_or(num);
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    digits.trim_matches('0').to_string()
 }
 
 #[test]
