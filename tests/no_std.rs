@@ -1,6 +1,7 @@
 //! Builds `tests/no_std_check` — a `#![no_std]` crate that expands both shipped models with
 //! kidym's default features off — as a separate cargo project, so that no feature of this
-//! workspace (such as the runtime's `std`) is unified into it.
+//! workspace (such as kidym's `std`, which brings in the std crate kidym-compare) is unified
+//! into it.
 
 use std::process::Command;
 
