@@ -23,7 +23,7 @@ pub fn csv(c: &Comparison, k: &Configuration) -> Option<String> {
     Some(String::from_utf8(out).expect("the CSV is UTF-8"))
 }
 
-/// Writes [`csv`] of every configuration whose samples were kept
+/// Writes [`csv`](fn@csv) of every configuration whose samples were kept
 /// ([`Options::keep_samples`](crate::Options::keep_samples); an infeasible one
 /// up to the sample before it failed) to `dir/<name>.csv`, creating `dir` if needed.
 /// Configurations without samples are skipped.
@@ -38,7 +38,7 @@ pub fn write_csv(c: &Comparison, dir: &Path) -> io::Result<()> {
     Ok(())
 }
 
-/// The CSV of [`csv`], streamed to `out`.
+/// The CSV of [`csv`](fn@csv), streamed to `out`.
 fn write_laws(c: &Comparison, s: &Samples, out: impl io::Write) -> io::Result<()> {
     let n = s.len();
     let dof = s.dof;

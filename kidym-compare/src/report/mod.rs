@@ -1,6 +1,6 @@
 //! Reports of a [`Comparison`](crate::Comparison): a text table in the layout of the paper's
 //! Table 1 ([`table`]), one JSON document ([`json`], written by `serde_json`), and CSV files
-//! of the sampled laws ([`csv`], [`write_csv`], written by the `csv` crate).
+//! of the sampled laws ([`csv`](fn@csv), [`write_csv`], written by the `csv` crate).
 
 use core::fmt;
 
