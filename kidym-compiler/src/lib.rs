@@ -20,6 +20,7 @@
 
 pub mod emit;
 pub mod eval;
+pub mod geom;
 pub mod ik;
 pub mod mech;
 pub mod model;

@@ -21,7 +21,7 @@
 
 use super::derive::{Signs, solve};
 use super::geometry::Arm;
-use super::vec3::{cross, dot, scale, sub};
+use crate::geom::{add, cross, dot, scale, sub};
 use crate::eval;
 use crate::mech::spatial::{self, Iso};
 use crate::model::{Elbow, Shoulder};
@@ -96,7 +96,7 @@ pub fn classify(arm: &Arm, theta: &[f64; 3]) -> (Option<Shoulder>, Option<Elbow>
 /// The point of the line through `o` along the unit `a` in the plane through `w` normal to `a`.
 fn spatial_foot(o: [f64; 3], a: [f64; 3], w: [f64; 3]) -> [f64; 3] {
     let t = dot(sub(w, o), a);
-    [o[0] + a[0] * t, o[1] + a[1] * t, o[2] + a[2] * t]
+    add(o, scale(a, t))
 }
 
 /// The root signs of joints 1 and 3 for each shoulder and elbow name, found by solving and

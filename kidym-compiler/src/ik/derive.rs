@@ -14,7 +14,7 @@
 
 use super::geometry::Arm;
 use super::subproblems::{Angle, TINY, circle_plane, circle_plane_with, circle_point};
-use super::vec3::{
+use crate::geom::{
     dot as cdot, mat_vec as cmv, norm, perpendicular, scale, sub as vsub3, transpose,
 };
 use crate::mech::spatial::{self, M3, V3};

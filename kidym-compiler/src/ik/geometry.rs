@@ -5,7 +5,7 @@
 //! frame sequence, offsets and axis directions. Everything is checked at the zero pose; the
 //! conditions then hold at every pose (each is kept by the joints' own rotations).
 
-use super::vec3::{cross, dot, norm, sub};
+use crate::geom::{cross, dot, norm, sub};
 use crate::mech::spatial::Iso;
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, IkSpec, JointKind, Model};
@@ -248,10 +248,6 @@ impl Arm {
             };
             frames.push(f);
         }
-        let local = |f: &Iso, p: [f64; 3]| {
-            let d = sub(p, f.p);
-            [0, 1, 2].map(|i| (0..3).map(|k| f.r[k][i] * d[k]).sum::<f64>())
-        };
         let g = model.gravity;
         let a1 = axes[0].1;
         let up = if dot(a1, g) > 1e-9 * norm(g) {
@@ -265,8 +261,8 @@ impl Arm {
             before: [0, 1, 2, 3, 4, 5].map(|i| tree.nodes[i].before),
             axis: [0, 1, 2, 3, 4, 5].map(|i| tree.nodes[i].axis),
             tool: tool_at.offset,
-            w3: local(&frames[2], w),
-            w6: local(&frames[5], w),
+            w3: frames[2].inverse_apply(w),
+            w6: frames[5].inverse_apply(w),
             miss,
             up,
         })
@@ -278,11 +274,7 @@ impl Arm {
     pub fn wrist_flip(&self) -> Option<f64> {
         let [_, _, _, c4, c5, c6] = self.before;
         let [_, _, _, u4, u5, u6] = self.axis;
-        let t = |c: &Iso| [0, 1, 2].map(|i| [0, 1, 2].map(|j| c.r[j][i]));
-        let h = {
-            let m = t(&c5);
-            [0, 1, 2].map(|i| dot(m[i], u4))
-        };
+        let h = c5.inverse_rotate(u4);
         let p = c6.rotate(u6);
         let a = dot(h, p) - dot(h, u5) * dot(u5, p);
         let b = dot(h, cross(u5, p));
@@ -319,7 +311,7 @@ impl Arm {
         let [_, c2, c3, ..] = self.before;
         let u2 = self.axis[1];
         let a2 = c2.rotate(u2);
-        let c3t_u2 = [0, 1, 2].map(|i| (0..3).map(|k| c3.r[k][i] * u2[k]).sum::<f64>());
+        let c3t_u2 = c3.inverse_rotate(u2);
         dot(a2, c2.p) + dot(u2, c3.p) + dot(c3t_u2, self.w3)
     }
 

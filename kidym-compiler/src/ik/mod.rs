@@ -16,7 +16,6 @@ pub mod derive;
 pub mod geometry;
 pub mod points;
 pub mod subproblems;
-pub mod vec3;
 
 use crate::compile::{ArgGroup, Function, Shape};
 use crate::mech::spatial::V3;
@@ -239,12 +238,6 @@ pub fn tool_points(model: &Model, tree: &JointTree, tool: usize, pts: [usize; 3]
         let pt = &model.points[p];
         // the point in its link's frame, then in the tool frame (same link)
         let in_node = tree.bodies[pt.body].offset.apply(pt.at);
-        let inv = tool_at.offset;
-        let d = [
-            in_node[0] - inv.p[0],
-            in_node[1] - inv.p[1],
-            in_node[2] - inv.p[2],
-        ];
-        [0, 1, 2].map(|i| (0..3).map(|k| inv.r[k][i] * d[k]).sum::<f64>())
+        tool_at.offset.inverse_apply(in_node)
     })
 }

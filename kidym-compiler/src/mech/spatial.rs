@@ -14,7 +14,7 @@ pub type M3 = [[ExprId; 3]; 3];
 pub type Q4 = [ExprId; 4];
 
 /// A constant 3×3 matrix (rows).
-pub type CM3 = [[f64; 3]; 3];
+pub type CM3 = crate::geom::Mat3;
 
 /// The zero vector.
 pub fn zero3(g: &mut Graph) -> V3 {
@@ -230,91 +230,7 @@ pub fn qconst(g: &mut Graph, q: [f64; 4]) -> Q4 {
 
 // # Constant transforms
 
-/// A constant rigid transform: `x_parent = r x_child + p`, with `q` the quaternion of `r`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Iso {
-    /// Rotation (rows).
-    pub r: CM3,
-    /// Translation.
-    pub p: [f64; 3],
-    /// Unit quaternion of `r`, `[w, x, y, z]`.
-    pub q: [f64; 4],
-}
-
-impl Iso {
-    /// The identity.
-    pub const IDENTITY: Iso = Iso {
-        r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        p: [0.0; 3],
-        q: [1.0, 0.0, 0.0, 0.0],
-    };
-
-    /// A shift by `d` along the unit axis `u`.
-    pub fn shift(u: [f64; 3], d: f64) -> Iso {
-        Iso {
-            p: [u[0] * d, u[1] * d, u[2] * d],
-            ..Iso::IDENTITY
-        }
-    }
-
-    /// A rotation by `a` about the unit axis `u` (exact at multiples of π/2).
-    pub fn rotation(u: [f64; 3], a: f64) -> Iso {
-        let (s, c) = crate::sym::build::exact_sin_cos(a);
-        let (sh, ch) = crate::sym::build::exact_sin_cos(a / 2.0);
-        let mut r = [[0.0; 3]; 3];
-        let skew = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
-        for i in 0..3 {
-            for j in 0..3 {
-                let id = if i == j { 1.0 } else { 0.0 };
-                r[i][j] = c * id + s * skew[i][j] + (1.0 - c) * u[i] * u[j];
-            }
-        }
-        Iso {
-            r,
-            p: [0.0; 3],
-            q: [ch, sh * u[0], sh * u[1], sh * u[2]],
-        }
-    }
-
-    /// `self ∘ other` (apply `other` first, in `self`'s child frame).
-    pub fn then(&self, other: &Iso) -> Iso {
-        let r = [0, 1, 2]
-            .map(|i| [0, 1, 2].map(|j| (0..3).map(|k| self.r[i][k] * other.r[k][j]).sum()));
-        let p = self.apply(other.p);
-        let [aw, ax, ay, az] = self.q;
-        let [bw, bx, by, bz] = other.q;
-        let q = [
-            aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-        ];
-        Iso { r, p, q }
-    }
-
-    /// `r v + p`.
-    pub fn apply(&self, v: [f64; 3]) -> [f64; 3] {
-        let mut out = self.p;
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += (0..3).map(|k| self.r[i][k] * v[k]).sum::<f64>();
-        }
-        out
-    }
-
-    /// `r v`.
-    pub fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = (0..3).map(|k| self.r[i][k] * v[k]).sum();
-        }
-        out
-    }
-
-    /// Whether the rotation is the identity (exactly).
-    pub fn is_pure_shift(&self) -> bool {
-        self.r == Iso::IDENTITY.r
-    }
-}
+pub use crate::geom::Iso;
 
 /// `M C` for a constant matrix `C` on the right.
 pub fn mm_const_right(g: &mut Graph, m: &M3, c: &CM3) -> M3 {

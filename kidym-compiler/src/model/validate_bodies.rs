@@ -316,7 +316,7 @@ impl Ctx<'_> {
             Some(a) => a,
             None => {
                 let v: Vec<f64> = args[..3].iter().map(|a| a.eval::<f64>(&[], 0.0)).collect();
-                let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                let len = crate::geom::norm([v[0], v[1], v[2]]);
                 if !(len.is_finite() && len > 1e-12) {
                     let span = args[0].span.start..args[2].span.end;
                     self.error(

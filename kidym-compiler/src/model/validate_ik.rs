@@ -5,6 +5,7 @@ use super::schema::{RawConfiguration, RawFile, Str};
 use super::source::{closest, is_identifier};
 use super::validate::Ctx;
 use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
+use crate::geom::{Iso, cross, distance, norm, sub};
 
 /// The solvers `[ik] solver` may name.
 const SOLVERS: &[&str] = &["spherical-wrist"];
@@ -229,7 +230,7 @@ impl Ctx<'_> {
         let p = idx.map(|i| absolute_at_zero(model, model.points[i].body, model.points[i].at));
         let name = |k: usize| model.points[idx[k]].name.as_str();
         for (a, b) in [(0, 1), (0, 2), (1, 2)] {
-            let d = norm(sub(p[b], p[a]));
+            let d = distance(p[a], p[b]);
             if d < 1e-9 {
                 self.error(
                     Diagnostic::new(
@@ -505,56 +506,15 @@ fn rigidly_attached(model: &Model, a: usize, b: usize) -> bool {
 
 /// The absolute position of the point `at` of body `b` at the zero pose.
 fn absolute_at_zero(model: &Model, b: usize, at: [f64; 3]) -> [f64; 3] {
-    let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    let mut p = [0.0; 3];
+    let mut f = Iso::IDENTITY;
     for &x in ancestors(model, b).iter().rev() {
         for s in &model.bodies[x].frame {
             let v = s.value.offset;
-            match s.motion {
-                StepKind::Shift => {
-                    let d = mv(&r, s.axis);
-                    p = [0, 1, 2].map(|i| p[i] + v * d[i]);
-                }
-                StepKind::Rotate => r = mm(&r, &rotation(s.axis, v)),
-            }
+            f = f.then(&match s.motion {
+                StepKind::Shift => Iso::shift(s.axis, v),
+                StepKind::Rotate => Iso::rotation(s.axis, v),
+            });
         }
     }
-    let d = mv(&r, at);
-    [0, 1, 2].map(|i| p[i] + d[i])
-}
-
-fn mv(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| (0..3).map(|k| r[i][k] * v[k]).sum())
-}
-
-fn mm(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    [0, 1, 2].map(|i| [0, 1, 2].map(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
-}
-
-/// The rotation by `angle` about the unit `axis` (Rodrigues).
-fn rotation(axis: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
-    let (s, c) = angle.sin_cos();
-    let [x, y, z] = axis;
-    let t = 1.0 - c;
-    [
-        [c + x * x * t, x * y * t - z * s, x * z * t + y * s],
-        [y * x * t + z * s, c + y * y * t, y * z * t - x * s],
-        [z * x * t - y * s, z * y * t + x * s, c + z * z * t],
-    ]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+    f.apply(at)
 }

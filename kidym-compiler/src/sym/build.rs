@@ -7,23 +7,8 @@
 //! Negation is kept at the top of an expression where it is absorbed by the next `+`/`−`.
 
 use super::graph::{ExprId, Func, Graph, Node};
-use std::f64::consts::FRAC_PI_2;
 
-/// Sine and cosine of a constant, exact at multiples of π/2, so that `rx(pi/2)` yields a
-/// rotation matrix with true zeros (which then fold away).
-pub fn exact_sin_cos(c: f64) -> (f64, f64) {
-    let k = (c / FRAC_PI_2).round();
-    if (c - k * FRAC_PI_2).abs() <= 4.0 * f64::EPSILON * c.abs().max(1.0) {
-        match (k as i64).rem_euclid(4) {
-            0 => (0.0, 1.0),
-            1 => (1.0, 0.0),
-            2 => (0.0, -1.0),
-            _ => (-1.0, 0.0),
-        }
-    } else {
-        (c.sin(), c.cos())
-    }
-}
+pub use crate::geom::exact_sin_cos;
 
 // # Leaves
 impl Graph {
@@ -372,6 +357,7 @@ impl Graph {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::FRAC_PI_2;
 
     #[test]
     fn identities_fold() {
