@@ -134,7 +134,10 @@ impl Compiled {
 /// ```
 pub fn compile(file: &str, source: &str) -> Result<Compiled, Diagnostics> {
     let model = model::parse_model(file, source)?;
-    derive(model, source).map_err(|d| Diagnostics::new(file, source, vec![d]))
+    derive(model, source).map_err(|mut d| {
+        d.sort_by_key(|d| d.span.as_ref().map_or(usize::MAX, |s| s.start));
+        Diagnostics::new(file, source, d)
+    })
 }
 
 /// Reads and compiles a model file.
@@ -156,7 +159,7 @@ pub fn compile_file(path: &std::path::Path) -> Result<Compiled, Diagnostics> {
 /// A function before lowering: name, doc, arguments, shape, output expressions.
 type Derived = (&'static str, String, Vec<ArgGroup>, Shape, Vec<ExprId>);
 
-fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
+fn derive(model: Model, source: &str) -> Result<Compiled, Vec<Diagnostic>> {
     let nb = model.bodies.len();
     let np = model.points.len();
     let dof = model.dof();
@@ -270,11 +273,11 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
             })
             .collect();
         let program = m.g.lower(name, &inputs, &outputs).map_err(|e| {
-            Diagnostic::whole_file(format!(
+            vec![Diagnostic::whole_file(format!(
                 "internal error: `{name}` depends on `{}`, which is not one of its inputs",
                 e.0
             ))
-            .help("this is a bug in kidym; please report it with the model file")
+            .help("this is a bug in kidym; please report it with the model file")]
         })?;
         functions.push(Function {
             name: name.to_string(),
@@ -284,14 +287,24 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Diagnostic> {
             program,
         });
     }
-    let ik = match crate::ik::derive_functions(&model, &m.tree)? {
-        Some((ik, f)) => {
-            functions.extend(f);
-            Some(ik)
+    // The IK's and the motions' problems are independent: both are reported.
+    let (ik, motions) = (
+        crate::ik::derive_functions(&model, &m.tree),
+        crate::motion::derive_functions(&model, &m.tree),
+    );
+    let (ik, motions) = match (ik, motions) {
+        (Ok(ik), Ok(motions)) => (ik, motions),
+        (Err(mut e), Err(more)) => {
+            e.extend(more);
+            return Err(e);
         }
-        None => None,
+        (Err(e), _) | (_, Err(e)) => return Err(e),
     };
-    functions.extend(crate::motion::derive_functions(&model, &m.tree)?);
+    let ik = ik.map(|(ik, f)| {
+        functions.extend(f);
+        ik
+    });
+    functions.extend(motions);
     drop(m);
     Ok(Compiled {
         model,

@@ -18,10 +18,13 @@ const CHECKS: usize = 201;
 
 /// The functions of every motion of `model`, after checking that each is defined (finite)
 /// over its duration and, for point laws, that the points move as the rigid tool.
-pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>, Diagnostic> {
-    let mut out = Vec::new();
+pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>, Vec<Diagnostic>> {
+    let (mut out, mut errors) = (Vec::new(), Vec::new());
     for m in &model.motions {
-        check(model, tree, m)?;
+        if let Err(e) = check(model, tree, m) {
+            errors.push(e);
+            continue;
+        }
         let mut g = Graph::new();
         let t = g.var("t");
         let (outputs, shape) = match &m.law {
@@ -66,11 +69,11 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
         let program = g
             .lower(&format!("motion_{}", m.name), &[tv], &outputs)
             .map_err(|e| {
-                Diagnostic::whole_file(format!(
+                vec![Diagnostic::whole_file(format!(
                     "internal error: motion `{}` depends on `{}`",
                     m.name, e.0
                 ))
-                .help("this is a bug in kidym; please report it with the model file")
+                .help("this is a bug in kidym; please report it with the model file")]
             })?;
         let how = if matches!(m.law, MotionLaw::Pose(_)) {
             "its pose law"
@@ -85,7 +88,7 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
             program,
         });
     }
-    Ok(out)
+    errors.is_empty().then_some(out).ok_or(errors)
 }
 
 /// A motion's laws are finite over its duration; point laws keep the tool's shape.
@@ -119,9 +122,7 @@ fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> 
                 let Some(pts) = spec.points else { continue };
                 let body = crate::ik::tool_points(model, tree, spec.tool, pts);
                 for (a, b) in [(0, 1), (0, 2), (1, 2)] {
-                    let d = |p: &[[f64; 3]; 3]| {
-                        ((0..3).map(|i| (p[b][i] - p[a][i]).powi(2)).sum::<f64>()).sqrt()
-                    };
+                    let d = |p: &[[f64; 3]; 3]| crate::geom::distance(p[a], p[b]);
                     let (got, want) = (d(&pos), d(&body));
                     if (got - want).abs() > spec.point_tolerance {
                         let (na, nb) = (&model.points[pts[a]].name, &model.points[pts[b]].name);

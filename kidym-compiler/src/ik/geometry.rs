@@ -83,23 +83,30 @@ fn round_up(x: f64) -> String {
 }
 
 impl Arm {
-    /// Checks that the model belongs to the family and reads off its constants; the error
-    /// says which condition fails and by how much.
-    pub fn new(model: &Model, tree: &JointTree, spec: &IkSpec) -> Result<Arm, Diagnostic> {
-        let fail = |msg: String, help: &str| -> Result<Arm, Diagnostic> {
-            Err(Diagnostic::new(msg, spec.span.clone())
-                .label("this solver does not fit the robot")
-                .help(help.to_string()))
-        };
+    /// Checks that the model belongs to the family and reads off its constants; the errors
+    /// say which conditions fail — every one that can be judged — and by how much.
+    pub fn new(model: &Model, tree: &JointTree, spec: &IkSpec) -> Result<Arm, Vec<Diagnostic>> {
+        let mut errors: Vec<Diagnostic> = Vec::new();
+        macro_rules! fail {
+            ($msg:expr, $help:expr $(,)?) => {
+                errors.push(
+                    Diagnostic::new($msg, spec.span.clone())
+                        .label("this solver does not fit the robot")
+                        .help($help.to_string()),
+                )
+            };
+        }
         let family = "the spherical-wrist solver covers six revolute joints in a chain with axes 2 and 3 parallel and axes 4, 5, 6 through one point (PUMA, KUKA, ABB, Fanuc, Stäubli layouts)";
         if model.dof() != 6 {
-            return fail(
+            fail!(
                 format!(
                     "the spherical-wrist solver needs 6 coordinates; the model has {}",
                     model.dof()
                 ),
                 family,
             );
+            // The joints are not there to judge the rest.
+            return Err(errors);
         }
         let name = |i: usize| model.coordinates[tree.nodes[i].coordinate].name.clone();
         // "joint 3 (`q3`, in body `link3`)": where to look in the file.
@@ -108,9 +115,11 @@ impl Arm {
             let body = model.bodies.get(c.body).map_or("?", |b| b.name.as_str());
             format!("joint {} (`{}`, in body `{body}`)", i + 1, c.name)
         };
+        // Not one chain: the axes are not numbered, the geometry cannot be judged.
+        let mut chain = true;
         for (i, n) in tree.nodes.iter().enumerate() {
             if n.kind != JointKind::Revolute {
-                return fail(
+                fail!(
                     format!(
                         "{} is prismatic; the spherical-wrist solver needs six revolute joints",
                         joint(i)
@@ -123,7 +132,8 @@ impl Arm {
                 let parent = n.parent.map_or("the base".to_string(), |p| {
                     format!("joint {} (`{}`)", p + 1, name(p))
                 });
-                return fail(
+                chain = false;
+                fail!(
                     format!(
                         "the joints are not one chain: {} is carried by {parent}",
                         joint(i)
@@ -132,7 +142,7 @@ impl Arm {
                 );
             }
             if n.scale.abs() != 1.0 {
-                return fail(
+                fail!(
                     format!(
                         "{} turns by {}·{}, not by ±{}",
                         joint(i),
@@ -144,9 +154,12 @@ impl Arm {
                 );
             }
         }
+        if !chain {
+            return Err(errors);
+        }
         let tool_at = tree.bodies[spec.tool];
         if tool_at.node != Some(5) {
-            return fail(
+            fail!(
                 format!(
                     "the tool body `{}` does not move with {}",
                     model.bodies[spec.tool].name,
@@ -170,14 +183,14 @@ impl Arm {
             format!("axes {} and {} (of {} and {})", a + 1, b + 1, of(a), of(b))
         };
         if angle(0, 1) < 1e-9 {
-            return fail(
+            fail!(
                 format!("{} are parallel at the zero pose", pair(0, 1)),
                 "the shoulder axis 2 must cross axis 1 at an angle (90° on PUMA-like arms, e.g. rx(pi/2) after joint 1), so that joint 1 turns the arm's plane",
             );
         }
         if angle(1, 2) > 1e-9 {
             let a = angle(1, 2);
-            return fail(
+            fail!(
                 format!(
                     "{} are not parallel: they differ by {a:.3e} rad ({:.3}°) at the zero pose",
                     pair(1, 2),
@@ -186,9 +199,12 @@ impl Arm {
                 "the elbow axis 3 must be parallel to the shoulder axis 2, so that joints 2 and 3 move the wrist in one plane; check the rotations between the two joints",
             );
         }
+        // Parallel wrist axes have no common point: Pieper's condition is then not judged.
+        let mut wrist_parallel = false;
         for (a, b) in [(3, 4), (4, 5)] {
             if angle(a, b) < 1e-9 {
-                return fail(
+                wrist_parallel = true;
+                fail!(
                     format!("{} are parallel at the zero pose", pair(a, b)),
                     "each wrist axis must cross the next at an angle (90° on PUMA-like arms), so that the wrist can reach every orientation",
                 );
@@ -220,8 +236,8 @@ impl Arm {
             .map(|n| norm(n.before.p))
             .fold(0.0, f64::max)
             .max(1.0);
-        if miss > spec.tolerance.max(1e-12 * lengths) {
-            return fail(
+        if !wrist_parallel && miss > spec.tolerance.max(1e-12 * lengths) {
+            fail!(
                 match off_point {
                     None => format!(
                         "{} miss each other by {:.3e} m at the zero pose (tolerance {:.1e} m)",
@@ -239,6 +255,9 @@ impl Arm {
                     round_up(miss)
                 ),
             );
+        }
+        if !errors.is_empty() {
+            return Err(errors);
         }
         let mut frames: Vec<Iso> = Vec::new();
         for n in &tree.nodes {

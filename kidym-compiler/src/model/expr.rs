@@ -387,7 +387,7 @@ impl<'a> Parser<'a> {
                 .filter(|f| ["sin", "cos", "tan"].contains(f));
             let help = match (
                 degrees,
-                super::source::closest(&name, known.iter().copied()),
+                super::suggest::closest(&name, known.iter().copied()),
             ) {
                 (Some(f), _) => {
                     format!("angles are in radians: write {f}(deg(x)) for x in degrees")

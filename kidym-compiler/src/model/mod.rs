@@ -11,8 +11,10 @@
 pub mod diagnostic;
 pub mod expr;
 mod expr_graph;
+pub mod names;
 pub mod schema;
 mod source;
+pub mod suggest;
 mod validate;
 mod validate_bodies;
 mod validate_elements;

@@ -1,4 +1,4 @@
-//! From spanned TOML strings to spanned expressions, and helpers for names.
+//! From spanned TOML strings to spanned expressions and frames.
 
 use super::diagnostic::Diagnostic;
 use super::expr::{self, Expr, Parser, Span, SyntaxError};
@@ -152,59 +152,3 @@ pub fn parse_frame(source: &str, s: &Spanned<String>) -> Result<Vec<RawStep>, Di
 
 /// What the frame syntax accepts, for help texts.
 pub const STEP_HELP: &str = "a frame is a sequence of tx(d) ty(d) tz(d) (shifts), rx(a) ry(a) rz(a) (rotations), ta(x, y, z, d) and ra(x, y, z, a) (along or about the axis (x, y, z)), separated by spaces";
-
-/// Whether `name` is a plain identifier (`[A-Za-z_][A-Za-z0-9_]*`).
-pub fn is_identifier(name: &str) -> bool {
-    let mut chars = name.chars();
-    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
-}
-
-/// Rust keywords, which cannot name a module or a variable of generated code.
-pub const RUST_KEYWORDS: &[&str] = &[
-    "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for",
-    "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return",
-    "self", "Self", "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where",
-    "while", "async", "await", "dyn", "abstract", "become", "box", "do", "final", "macro",
-    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
-];
-
-/// The closest of `candidates` to `name` by edit distance, if close enough to suggest.
-pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    candidates
-        .into_iter()
-        .map(|c| (edit_distance(name, c), c))
-        .filter(|&(d, c)| d <= (c.len().max(name.len()) / 3).max(1))
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for j in 0..b.len() {
-            let cur = row[j + 1];
-            row[j + 1] = if ca == b[j] {
-                prev
-            } else {
-                1 + prev.min(row[j]).min(row[j + 1])
-            };
-            prev = cur;
-        }
-    }
-    row[b.len()]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn suggestions() {
-        assert_eq!(closest("lnk2", ["link1", "link2", "base"]), Some("link2"));
-        assert_eq!(closest("zzzz", ["link1"]), None);
-    }
-}

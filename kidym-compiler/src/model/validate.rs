@@ -4,7 +4,8 @@ use super::Model;
 use super::diagnostic::{Diagnostic, Diagnostics};
 use super::expr::{Expr, Span};
 use super::schema::{RawFile, Str};
-use super::source::{self, closest, is_identifier};
+use super::names::{self, NameKind};
+use super::suggest::{did_you_mean, shown};
 use std::collections::{HashMap, HashSet};
 use toml::Spanned;
 
@@ -67,11 +68,15 @@ fn toml_error(e: &toml::de::Error, source: &str) -> Diagnostic {
         let key = quoted.first().copied().unwrap_or("");
         let expected = &quoted[quoted.len().min(1)..];
         let list = expected.join(", ");
-        let help = match closest(key, expected.iter().copied()) {
-            Some(c) => format!("did you mean `{c}`? the keys here are: {list}"),
-            None if expected.is_empty() => "remove the key".to_string(),
-            None => format!("remove the key or use one of: {list}"),
-        };
+        let help = did_you_mean(
+            key,
+            expected.iter().copied(),
+            &format!("the keys here are: {list}"),
+            || match expected.is_empty() {
+                true => "remove the key".to_string(),
+                false => format!("remove the key or use one of: {list}"),
+            },
+        );
         return Diagnostic::new(format!("unknown key `{key}`"), span)
             .label("not a key of this table")
             .help(help);
@@ -154,6 +159,9 @@ pub(crate) struct Ctx<'a> {
     pub(crate) excused: HashSet<usize>,
     /// The `let` helpers of the motion being validated, in order.
     pub(crate) helpers: Vec<(String, Expr)>,
+    /// Helpers of that motion whose definition failed (already reported): uses of them
+    /// fail silently.
+    pub(crate) failed_helpers: HashSet<String>,
 }
 
 impl<'a> Ctx<'a> {
@@ -168,6 +176,7 @@ impl<'a> Ctx<'a> {
             coordinate_spans: Vec::new(),
             excused: HashSet::new(),
             helpers: Vec::new(),
+            failed_helpers: HashSet::new(),
         }
     }
 
@@ -175,19 +184,26 @@ impl<'a> Ctx<'a> {
         self.errors.push(d);
     }
 
+    /// Checks `name` against the rules of its kind ([`names::check`]); a refusal is
+    /// reported as "{what} name `name` {reason}".
+    pub(crate) fn name_ok(&mut self, kind: NameKind, what: &str, name: &str, span: Span) -> bool {
+        match names::check(kind, name) {
+            None => true,
+            Some(r) => {
+                self.error(
+                    Diagnostic::new(format!("{what} name `{}` {}", shown(name), r.reason), span)
+                        .label(r.label)
+                        .help(r.help),
+                );
+                false
+            }
+        }
+    }
+
     fn model(&mut self, raw: &RawFile) -> Option<Model> {
         let m = raw.model.get_ref();
         let name = m.name.get_ref().clone();
-        if !is_identifier(&name) || source::RUST_KEYWORDS.contains(&name.as_str()) {
-            self.error(
-                Diagnostic::new(
-                    format!("model name `{name}` is not an identifier"),
-                    m.name.span(),
-                )
-                .label("the generated module is named after the model")
-                .help("use letters, digits and `_`, starting with a letter, e.g. \"puma560\""),
-            );
-        }
+        self.name_ok(NameKind::Model, "model", &name, m.name.span());
         self.declare_coordinates(&m.coordinates);
         self.parameters(raw);
         let gravity = match &m.gravity {
@@ -239,22 +255,7 @@ impl<'a> Ctx<'a> {
         }
         for c in coords.get_ref() {
             let n = c.get_ref();
-            let reason = if !is_identifier(n) || source::RUST_KEYWORDS.contains(&n.as_str()) {
-                Some("is not an identifier (letters, digits and `_`, starting with a letter)")
-            } else if n == "t" || n == "pi" || super::expr::Function::by_name(n).is_some() {
-                Some("is reserved (`t` is time, `pi` and the function names are built in)")
-            } else if n.ends_with("_v") || n.ends_with("_a") {
-                Some("ends in `_v` or `_a`, which name the rates and accelerations of coordinates")
-            } else {
-                None
-            };
-            if let Some(reason) = reason {
-                self.error(
-                    Diagnostic::new(format!("coordinate name `{n}` {reason}"), c.span())
-                        .label("not usable as a coordinate name")
-                        .help("name coordinates like q1, phi, s_lift"),
-                );
-            }
+            self.name_ok(NameKind::Coordinate, "coordinate", n, c.span());
             if self.coordinates.contains(n) {
                 self.error(
                     Diagnostic::new(format!("coordinate `{n}` is listed twice"), c.span())
@@ -276,16 +277,7 @@ impl<'a> Ctx<'a> {
         }
         for (k, v) in &raw.parameters {
             let n = k.get_ref();
-            if !is_identifier(n)
-                || n == "t"
-                || n == "pi"
-                || super::expr::Function::by_name(n).is_some()
-            {
-                self.error(
-                    Diagnostic::new(format!("parameter name `{n}` is not usable"), k.span())
-                        .label("not a free identifier")
-                        .help("parameter names are identifiers other than t, pi and the function names"),
-                );
+            if !self.name_ok(NameKind::Parameter, "parameter", n, k.span()) {
                 self.failed_params.insert(n.clone());
                 continue;
             }

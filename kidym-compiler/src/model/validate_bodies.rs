@@ -3,7 +3,9 @@
 use super::diagnostic::Diagnostic;
 use super::expr::{Expr, Span};
 use super::schema::{NumList, RawBody, RawFile, Str};
-use super::source::{self, RawStep, STEP_HELP, closest, is_identifier};
+use super::names::is_identifier;
+use super::source::{self, RawStep, STEP_HELP};
+use super::suggest::{closest, did_you_mean};
 use super::validate::{Ctx, Scope};
 use super::{Affine, Body, Coordinate, JointKind, Point, Step, StepKind};
 use crate::sym::Graph;
@@ -53,13 +55,12 @@ impl Ctx<'_> {
                     None => {
                         let mut known: Vec<&str> = names.keys().map(String::as_str).collect();
                         known.sort();
-                        let help = match closest(p.get_ref(), known.iter().copied()) {
-                            Some(c) => format!("did you mean `{c}`?"),
-                            None => format!(
+                        let help = did_you_mean(p.get_ref(), known.iter().copied(), "", || {
+                            format!(
                                 "the parent is `base` or one of the bodies: {}",
                                 known.join(", ")
-                            ),
-                        };
+                            )
+                        });
                         self.error(
                             Diagnostic::new(format!("unknown parent `{}`", p.get_ref()), p.span())
                                 .label(format!("no body is named `{}`", p.get_ref()))
@@ -513,10 +514,9 @@ impl Ctx<'_> {
             Some(i) => Some(i),
             None => {
                 let known: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();
-                let help = match closest(n, known.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`?"),
-                    None => format!("the bodies are: {}", known.join(", ")),
-                };
+                let help = did_you_mean(n, known.iter().copied(), "", || {
+                    format!("the bodies are: {}", known.join(", "))
+                });
                 self.error(
                     Diagnostic::new(format!("unknown body `{n}`"), s.span())
                         .label("no body of this name")

@@ -3,7 +3,8 @@
 use super::diagnostic::Diagnostic;
 use super::expr::{Expr, ExprKind};
 use super::schema::{Num, RawCoulomb, RawElement, RawFile, Str};
-use super::source::closest;
+use super::names::is_identifier;
+use super::suggest::did_you_mean;
 use super::validate::{Ctx, Scope};
 use super::{Damper, Drive, Force, ForceFrame, Friction, Model, Rotor, Spring};
 use toml::Spanned;
@@ -99,10 +100,7 @@ impl Ctx<'_> {
             let kind = e.kind.get_ref().as_str();
             let Some(&(_, allowed)) = KINDS.iter().find(|(k, _)| *k == kind) else {
                 let kinds: Vec<&str> = KINDS.iter().map(|(k, _)| *k).collect();
-                let help = match closest(kind, kinds.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`? the kinds are: {}", kinds.join(", ")),
-                    None => format!("the kinds are: {}", kinds.join(", ")),
-                };
+                let help = did_you_mean(kind, kinds.iter().copied(), &format!("the kinds are: {}", kinds.join(", ")), || format!("the kinds are: {}", kinds.join(", ")));
                 self.error(
                     Diagnostic::new(format!("unknown element kind `{kind}`"), e.kind.span())
                         .label("not an element kind")
@@ -147,7 +145,7 @@ impl Ctx<'_> {
                     let Some(name) = self.required(&e.name, "name", kind, &head) else {
                         continue;
                     };
-                    if !super::source::is_identifier(name.get_ref()) {
+                    if !is_identifier(name.get_ref()) {
                         self.error(
                             Diagnostic::new(
                                 format!("drive name `{}` is not an identifier", name.get_ref()),
@@ -278,10 +276,7 @@ impl Ctx<'_> {
                     else {
                         let known: Vec<&str> =
                             drives.iter().flatten().map(|x| x.name.as_str()).collect();
-                        let help = match closest(d.get_ref(), known.iter().copied()) {
-                            Some(c) => format!("did you mean `{c}`?"),
-                            None => format!("the drives are: {}", known.join(", ")),
-                        };
+                        let help = did_you_mean(d.get_ref(), known.iter().copied(), "", || format!("the drives are: {}", known.join(", ")));
                         self.error(
                             Diagnostic::new(format!("unknown drive `{}`", d.get_ref()), d.span())
                                 .label("no drive of this name")
@@ -497,10 +492,7 @@ impl Ctx<'_> {
             Some(i) => Some(i),
             None => {
                 let known: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
-                let help = match closest(s.get_ref(), known.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`?"),
-                    None => format!("the coordinates are: {}", known.join(", ")),
-                };
+                let help = did_you_mean(s.get_ref(), known.iter().copied(), "", || format!("the coordinates are: {}", known.join(", ")));
                 self.error(
                     Diagnostic::new(format!("unknown coordinate `{}`", s.get_ref()), s.span())
                         .label("not a coordinate")

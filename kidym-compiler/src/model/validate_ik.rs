@@ -2,7 +2,8 @@
 
 use super::diagnostic::Diagnostic;
 use super::schema::{RawConfiguration, RawFile, Str};
-use super::source::{closest, is_identifier};
+use super::names::NameKind;
+use super::suggest::{closest, closest_by_case_if_short, did_you_mean, shown};
 use super::validate::Ctx;
 use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
 use crate::geom::{Iso, cross, distance, norm, sub};
@@ -28,101 +29,43 @@ impl Ctx<'_> {
             return None;
         };
         let spec = ik.get_ref();
+        // Every key is checked, also after a bad one: `ok` says whether all passed.
+        let mut ok = true;
         let solver = spec.solver.get_ref();
         if !SOLVERS.contains(&solver.as_str()) {
-            let help = match closest(solver, SOLVERS.iter().copied()) {
-                Some(c) => format!(
-                    "did you mean `{c}`? the solvers are: {}",
-                    SOLVERS.join(", ")
-                ),
-                None => format!("the solvers are: {}", SOLVERS.join(", ")),
-            };
+            let list = SOLVERS.join(", ");
+            let help = did_you_mean(
+                solver,
+                SOLVERS.iter().copied(),
+                &format!("the solvers are: {list}"),
+                || format!("the solvers are: {list}"),
+            );
             self.error(
-                Diagnostic::new(format!("unknown IK solver `{solver}`"), spec.solver.span())
+                Diagnostic::new(format!("unknown IK solver `{}`", shown(solver)), spec.solver.span())
                     .label("not a solver")
                     .help(help),
             );
-            return None;
+            ok = false;
         }
         let tool = match &spec.tool {
-            Some(t) => self.tool_ref(t, model)?,
-            None => model.bodies.len().checked_sub(1)?,
+            Some(t) => self.tool_ref(t, model),
+            None => model.bodies.len().checked_sub(1),
         };
         let tool_span = spec.tool.as_ref().map_or(ik.span(), |t| t.span());
-        if !self.tool_moves(model, tool, tool_span, spec.tool.is_none()) {
-            return None;
+        match tool {
+            Some(tool) => ok &= self.tool_moves(model, tool, tool_span, spec.tool.is_none()),
+            None => ok = false,
         }
         let points = match &spec.points {
             None => None,
             Some(list) => {
-                let names = list.get_ref();
-                if names.len() != 3 {
-                    self.error(
-                        Diagnostic::new(format!("the three-point input takes 3 points, found {}", names.len()), list.span())
-                            .label("not three points")
-                            .help("name three points of [points] fixed in the tool, e.g. points = [\"K\", \"E\", \"D\"]"),
-                    );
-                    return None;
-                }
-                let mut idx = [0; 3];
-                for (i, n) in names.iter().enumerate() {
-                    idx[i] = self.point_ref(n, model)?;
-                }
-                for (i, n) in names.iter().enumerate() {
-                    let body = model.points[idx[i]].body;
-                    if !rigidly_attached(model, body, tool) {
-                        let name = &model.bodies[tool].name;
-                        self.error(
-                            Diagnostic::new(
-                                format!(
-                                    "point `{}` is fixed in body `{}`, which does not move with the tool `{name}`",
-                                    n.get_ref(),
-                                    model.bodies[body].name
-                                ),
-                                n.span(),
-                            )
-                            .label("not on the tool")
-                            .help(format!("the three points of [ik] points are fixed in the tool `{name}` or in a body attached to it without a joint")),
-                        );
-                        return None;
-                    }
-                }
-                self.triangle(model, idx, list.span())?;
-                Some(idx)
+                let points = self.tool_points(list, tool, model);
+                ok &= points.is_some();
+                points
             }
         };
-        let tolerance = match &spec.tolerance {
-            Some(t) => self.number(t, "[ik] tolerance")?,
-            None => 1e-9,
-        };
-        let point_tolerance = match &spec.point_tolerance {
-            Some(t) => self.number(t, "[ik] point_tolerance")?,
-            None => 1e-6,
-        };
-        for (v, key, what, n) in [
-            (
-                tolerance,
-                "tolerance",
-                "the largest miss of the wrist axes (m) that Newton refinement repairs: zero or positive (default 1e-9)",
-                &spec.tolerance,
-            ),
-            (
-                point_tolerance,
-                "point_tolerance",
-                "the largest disagreement (m) of the three given points with the rigid tool: zero or positive (default 1e-6)",
-                &spec.point_tolerance,
-            ),
-        ] {
-            if v < 0.0 {
-                let span = n.as_ref().map_or(ik.span(), |n| n.span());
-                self.error(
-                    Diagnostic::new(format!("[ik] {key} is negative ({v:e} m)"), span)
-                        .label("negative")
-                        .help(format!("{key} is {what}")),
-                );
-                return None;
-            }
-        }
+        let tolerance = self.ik_tolerance(&spec.tolerance, "tolerance", 1e-9, "the largest miss of the wrist axes (m) that Newton refinement repairs: zero or positive (default 1e-9)");
+        let point_tolerance = self.ik_tolerance(&spec.point_tolerance, "point_tolerance", 1e-6, "the largest disagreement (m) of the three given points with the rigid tool: zero or positive (default 1e-6)");
         let max_iterations = match &spec.max_iterations {
             Some(m) if *m.get_ref() < 1 || *m.get_ref() > 1000 => {
                 self.error(
@@ -133,12 +76,17 @@ impl Ctx<'_> {
                     .label("not in 1..=1000")
                     .help("Newton refinement converges in a few iterations; give 1 to 1000 (default 30)"),
                 );
-                return None;
+                None
             }
-            Some(m) => *m.get_ref() as usize,
-            None => 30,
+            Some(m) => Some(*m.get_ref() as usize),
+            None => Some(30),
         };
-        let configurations = self.configurations(raw)?;
+        let configurations = self.configurations(raw);
+        let (Some(tool), Some(tolerance), Some(point_tolerance), Some(max_iterations), Some(configurations), true) =
+            (tool, tolerance, point_tolerance, max_iterations, configurations, ok)
+        else {
+            return None;
+        };
         Some(IkSpec {
             tool,
             points,
@@ -148,6 +96,82 @@ impl Ctx<'_> {
             configurations,
             span: spec.solver.span(),
         })
+    }
+
+    /// `[ik] tolerance` or `point_tolerance`: a number, zero or positive (reported if not).
+    fn ik_tolerance(
+        &mut self,
+        n: &Option<super::schema::Num>,
+        key: &str,
+        default: f64,
+        what: &str,
+    ) -> Option<f64> {
+        let Some(n) = n else {
+            return Some(default);
+        };
+        let v = self.number(n, &format!("[ik] {key}"))?;
+        if v < 0.0 {
+            self.error(
+                Diagnostic::new(format!("[ik] {key} is negative ({v:e} m)"), n.span())
+                    .label("negative")
+                    .help(format!("{key} is {what}")),
+            );
+            return None;
+        }
+        Some(v)
+    }
+
+    /// `[ik] points`: three points of `[points]` on the tool, spanning a triangle; every
+    /// problem reported. `tool` is `None` where it is unknown (reported already).
+    fn tool_points(
+        &mut self,
+        list: &toml::Spanned<Vec<Str>>,
+        tool: Option<usize>,
+        model: &Model,
+    ) -> Option<[usize; 3]> {
+        let names = list.get_ref();
+        if names.len() != 3 {
+            self.error(
+                Diagnostic::new(format!("the three-point input takes 3 points, found {}", names.len()), list.span())
+                    .label("not three points")
+                    .help("name three points of [points] fixed in the tool, e.g. points = [\"K\", \"E\", \"D\"]"),
+            );
+            // The names themselves are still checked.
+            for n in names {
+                self.point_ref(n, model);
+            }
+            return None;
+        }
+        let found: Vec<Option<usize>> = names.iter().map(|n| self.point_ref(n, model)).collect();
+        let mut ok = found.iter().all(Option::is_some);
+        if let Some(tool) = tool {
+            for (n, &i) in names.iter().zip(&found) {
+                let Some(i) = i else { continue };
+                let body = model.points[i].body;
+                if !rigidly_attached(model, body, tool) {
+                    let name = &model.bodies[tool].name;
+                    self.error(
+                        Diagnostic::new(
+                            format!(
+                                "point `{}` is fixed in body `{}`, which does not move with the tool `{name}`",
+                                n.get_ref(),
+                                model.bodies[body].name
+                            ),
+                            n.span(),
+                        )
+                        .label("not on the tool")
+                        .help(format!("the three points of [ik] points are fixed in the tool `{name}` or in a body attached to it without a joint")),
+                    );
+                    ok = false;
+                }
+            }
+        }
+        if !ok {
+            return None;
+        }
+        let idx = [0, 1, 2].map(|k| found[k].unwrap_or_default());
+        self.triangle(model, idx, list.span())?;
+        Some(idx)
     }
 
     /// Whether every coordinate moves the tool body (reported if not): the tool's pose
@@ -203,14 +227,19 @@ impl Ctx<'_> {
         }
         let known: Vec<&str> = model.bodies.iter().map(|b| b.name.as_str()).collect();
         let fit = tool_candidates(model);
-        let help = match closest(name, known.iter().copied()) {
-            Some(c) => format!("did you mean `{c}`? the bodies are: {}", known.join(", ")),
-            None if fit.is_empty() => format!("the bodies are: {}", known.join(", ")),
-            None => format!(
-                "[ik] tool names the body whose pose the inverse kinematics takes, one that every joint moves: {}",
-                fit.join(", ")
-            ),
-        };
+        let list = known.join(", ");
+        let help = did_you_mean(
+            name,
+            known.iter().copied(),
+            &format!("the bodies are: {list}"),
+            || match fit.is_empty() {
+                true => format!("the bodies are: {list}"),
+                false => format!(
+                    "[ik] tool names the body whose pose the inverse kinematics takes, one that every joint moves: {}",
+                    fit.join(", ")
+                ),
+            },
+        );
         self.error(
             Diagnostic::new(format!("unknown tool body `{name}`"), t.span())
                 .label("no body of this name")
@@ -275,17 +304,7 @@ impl Ctx<'_> {
             None => {
                 let known: Vec<&str> = model.points.iter().map(|p| p.name.as_str()).collect();
                 let name = n.get_ref();
-                // A one- or two-letter name is near every other short name: suggest only a
-                // different case then.
-                let suggestion = known
-                    .iter()
-                    .copied()
-                    .find(|k| k.eq_ignore_ascii_case(name))
-                    .or_else(|| {
-                        (name.chars().count() > 2)
-                            .then(|| closest(name, known.iter().copied()))
-                            .flatten()
-                    });
+                let suggestion = closest_by_case_if_short(name, known.iter().copied());
                 let help = match suggestion {
                     _ if known.is_empty() => "define the points in [points], e.g. K = { body = \"link6\", at = [0, 0, 0] }".to_string(),
                     Some(c) => format!("did you mean `{c}`? the points are: {}", known.join(", ")),
@@ -323,14 +342,21 @@ impl Ctx<'_> {
         let mut ok = true;
         for (k, c) in &raw.configurations {
             let name = k.get_ref();
-            if !is_identifier(name) {
+            if !self.name_ok(NameKind::Configuration, "configuration", name, k.span()) {
+                ok = false;
+                continue;
+            }
+            // A refined configuration `x` also generates `ik_x_refined`.
+            if let Some(base) = name.strip_suffix("_refined")
+                && raw.configurations.keys().any(|o| o.get_ref() == base)
+            {
                 self.error(
                     Diagnostic::new(
-                        format!("configuration name `{name}` is not an identifier"),
+                        format!("configuration name `{name}` would name the function `ik_{name}`"),
                         k.span(),
                     )
-                    .label("not an identifier")
-                    .help("configurations name generated functions (ik_<name>): use letters, digits and `_`, starting with a letter, e.g. lun, upper, elbow_down"),
+                    .label(format!("taken by configuration `{base}`"))
+                    .help(format!("where the arm's solutions are refined by Newton's method, configuration `{base}` also generates `ik_{base}_refined`: rename this one, e.g. {base}_2")),
                 );
                 ok = false;
                 continue;
@@ -377,38 +403,41 @@ impl Ctx<'_> {
     }
 
     fn configuration(&mut self, name: &str, c: &RawConfiguration) -> Option<Configuration> {
+        // Each sign is checked, also after a bad one.
         let shoulder = match &c.shoulder {
-            None => None,
-            Some(s) => Some(self.sign(
-                s,
-                &[("left", Shoulder::Left), ("right", Shoulder::Right)],
-                "shoulder",
-                "the side of the zero pose",
-            )?),
+            None => Some(None),
+            Some(s) => self
+                .sign(
+                    s,
+                    &[("left", Shoulder::Left), ("right", Shoulder::Right)],
+                    "shoulder",
+                    "the side of the zero pose",
+                )
+                .map(Some),
         };
         let elbow = match &c.elbow {
-            None => Elbow::Up,
+            None => Some(Elbow::Up),
             Some(s) => self.sign(
                 s,
                 &[("up", Elbow::Up), ("down", Elbow::Down)],
                 "elbow",
                 "\"up\"",
-            )?,
+            ),
         };
         let wrist = match &c.wrist {
-            None => Wrist::NoFlip,
+            None => Some(Wrist::NoFlip),
             Some(s) => self.sign(
                 s,
                 &[("noflip", Wrist::NoFlip), ("flip", Wrist::Flip)],
                 "wrist",
                 "\"noflip\"",
-            )?,
+            ),
         };
         Some(Configuration {
             name: name.to_string(),
-            shoulder,
-            elbow,
-            wrist,
+            shoulder: shoulder?,
+            elbow: elbow?,
+            wrist: wrist?,
         })
     }
 

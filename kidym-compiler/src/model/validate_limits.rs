@@ -3,7 +3,7 @@
 use super::Model;
 use super::diagnostic::Diagnostic;
 use super::schema::{Num, RawFile};
-use super::source::closest;
+use super::suggest::did_you_mean;
 use super::validate::Ctx;
 
 impl Ctx<'_> {
@@ -79,13 +79,10 @@ impl Ctx<'_> {
                 let mut known: Vec<&str> =
                     model.coordinates.iter().map(|c| c.name.as_str()).collect();
                 known.extend(model.drives.iter().map(|d| d.name.as_str()));
-                let help = match closest(name, known.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`?"),
-                    None => format!(
+                let help = did_you_mean(name, known.iter().copied(), "", || format!(
                         "limits are keyed by coordinates and drives: {}",
                         known.join(", ")
-                    ),
-                };
+                    ));
                 self.error(
                     Diagnostic::new(
                         format!("`{name}` in [limits] is neither a coordinate nor a drive"),

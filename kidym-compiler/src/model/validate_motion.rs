@@ -3,7 +3,9 @@
 use super::diagnostic::Diagnostic;
 use super::expr::Expr;
 use super::schema::{RawFile, RawMotion};
-use super::source::{self, closest, is_identifier};
+use super::names::NameKind;
+use super::source;
+use super::suggest::did_you_mean;
 use super::validate::{Ctx, Scope};
 use super::{Model, Motion, MotionLaw, MotionStep};
 use toml::Spanned;
@@ -18,15 +20,7 @@ impl Ctx<'_> {
             let head = m.span();
             let m = m.get_ref();
             let name = m.name.get_ref();
-            if !is_identifier(name) {
-                self.error(
-                    Diagnostic::new(
-                        format!("motion name `{name}` is not an identifier"),
-                        m.name.span(),
-                    )
-                    .label("not an identifier")
-                    .help("name motions like spiral, weld_seam: they name generated functions"),
-                );
+            if !self.name_ok(NameKind::Motion, "motion", name, m.name.span()) {
                 continue;
             }
             if seen.contains(&name.as_str()) {
@@ -39,6 +33,10 @@ impl Ctx<'_> {
             }
             seen.push(name);
             if model.ik.is_none() {
+                if raw.ik.is_some() {
+                    // [ik] is there but wrong (reported): "needs [ik]" would be false.
+                    continue;
+                }
                 self.error(Diagnostic::new(format!("motion `{name}` needs [ik]"), m.name.span()).label("a motion moves the IK tool").help("add [ik] with solver = \"spherical-wrist\" and tool = the body the motion moves"));
                 continue;
             }
@@ -70,21 +68,28 @@ impl Ctx<'_> {
                 .help("a duration is a positive number of seconds"),
             );
         }
-        // helpers: each may use t, the parameters and the helpers before it
+        // helpers: each may use t, the parameters and the helpers before it; a bad one is
+        // reported and the rest still checked (its uses then fail silently)
+        let mut helpers_ok = true;
+        self.failed_helpers.clear();
         for (k, v) in &m.helpers {
             let n = k.get_ref();
-            if !is_identifier(n)
-                || n == "t"
-                || n == "pi"
-                || super::expr::Function::by_name(n).is_some()
+            if !super::names::is_identifier(n)
+                || super::names::is_builtin(n)
                 || self.params.contains_key(n)
                 || self.coordinates.contains(n)
             {
-                self.error(Diagnostic::new(format!("helper name `{n}` is not free"), k.span()).label("already a name").help("helpers are identifiers other than t, pi, the functions, the parameters and the coordinates"));
-                return None;
+                self.error(Diagnostic::new(format!("helper name `{}` is not free", super::suggest::shown(n)), k.span()).label("already a name").help("helpers are identifiers other than t, pi, the functions, the parameters and the coordinates"));
+                helpers_ok = false;
+                continue;
             }
-            let e = self.varying(v, Scope::Motion)?;
-            self.helpers.push((n.clone(), e));
+            match self.varying(v, Scope::Motion) {
+                Some(e) => self.helpers.push((n.clone(), e)),
+                None => {
+                    self.failed_helpers.insert(n.clone());
+                    helpers_ok = false;
+                }
+            }
         }
         let law = match (&m.points, &m.pose) {
             (Some(points), None) => MotionLaw::Points(Box::new(self.point_laws(points, model)?)),
@@ -104,7 +109,7 @@ impl Ctx<'_> {
             .map(|p| p.span())
             .or(m.pose.as_ref().map(|p| p.span()))
             .unwrap_or_default();
-        if !duration_ok {
+        if !duration_ok || !helpers_ok {
             return None;
         }
         Some(Motion {
@@ -141,13 +146,12 @@ impl Ctx<'_> {
         let mut ok = true;
         for (k, v) in points.get_ref() {
             let Some(i) = names.iter().position(|n| n == k.get_ref()) else {
-                let help = match closest(k.get_ref(), names.iter().copied()) {
-                    Some(c) => format!(
-                        "did you mean `{c}`? the tool points are {}",
-                        names.join(", ")
-                    ),
-                    None => format!("the tool points of [ik] points are {}", names.join(", ")),
-                };
+                let help = did_you_mean(
+                    k.get_ref(),
+                    names.iter().copied(),
+                    &format!("the tool points are {}", names.join(", ")),
+                    || format!("the tool points of [ik] points are {}", names.join(", ")),
+                );
                 self.error(
                     Diagnostic::new(format!("`{}` is not a tool point", k.get_ref()), k.span())
                         .label("not in [ik] points")
@@ -199,15 +203,19 @@ impl Ctx<'_> {
                 return None;
             }
         };
+        // Every step is checked, also after a bad one.
         let mut steps = Vec::new();
+        let mut ok = true;
         for r in raw {
-            let (motion, axis, amount) = self.elementary(&r, Scope::Motion)?;
-            steps.push(MotionStep {
-                motion,
-                axis,
-                amount,
-            });
+            match self.elementary(&r, Scope::Motion) {
+                Some((motion, axis, amount)) => steps.push(MotionStep {
+                    motion,
+                    axis,
+                    amount,
+                }),
+                None => ok = false,
+            }
         }
-        Some(steps)
+        ok.then_some(steps)
     }
 }

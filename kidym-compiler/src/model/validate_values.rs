@@ -3,7 +3,8 @@
 use super::diagnostic::Diagnostic;
 use super::expr::{Expr, ExprKind, Span, Symbol};
 use super::schema::{Num, NumList, RawNum, Str};
-use super::source::{self, closest};
+use super::source;
+use super::suggest::did_you_mean;
 use super::validate::{Ctx, Scope};
 use toml::Spanned;
 
@@ -59,7 +60,9 @@ impl Ctx<'_> {
                 ))
             };
         }
-        if self.failed_params.contains(name) {
+        if self.failed_params.contains(name)
+            || (scope == Scope::Motion && self.failed_helpers.contains(name))
+        {
             return Err(None);
         }
         if let Some(def) = self.all_params.get(name) {
@@ -79,10 +82,9 @@ impl Ctx<'_> {
         }
         known.push("pi");
         known.sort();
-        let help = match closest(name, known.iter().copied()) {
-            Some(c) => format!("did you mean `{c}`?"),
-            None => format!("the names defined here are: {}", known.join(", ")),
-        };
+        let help = did_you_mean(name, known.iter().copied(), "", || {
+            format!("the names defined here are: {}", known.join(", "))
+        });
         let what = if scope == Scope::Constant {
             "not a parameter or constant"
         } else if scope == Scope::Motion {
