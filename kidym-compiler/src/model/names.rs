@@ -175,6 +175,12 @@ pub fn check(kind: NameKind, name: &str) -> Option<Refusal> {
                     label,
                     help,
                 )
+            } else if name == "_" {
+                refuse(
+                    "is the wildcard `_`, which binds nothing",
+                    label,
+                    "coordinates are variables of the generated functions: name them like q1, phi, s_lift",
+                )
             } else if RUST_KEYWORDS.contains(&name) {
                 refuse(
                     "is a Rust keyword",
