@@ -273,11 +273,13 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Vec<Diagnostic>> {
             })
             .collect();
         let program = m.g.lower(name, &inputs, &outputs).map_err(|e| {
-            vec![Diagnostic::whole_file(format!(
-                "internal error: `{name}` depends on `{}`, which is not one of its inputs",
-                e.0
-            ))
-            .help("this is a bug in kidym; please report it with the model file")]
+            vec![
+                Diagnostic::whole_file(format!(
+                    "internal error: `{name}` depends on `{}`, which is not one of its inputs",
+                    e.0
+                ))
+                .help("this is a bug in kidym; please report it with the model file"),
+            ]
         })?;
         functions.push(Function {
             name: name.to_string(),

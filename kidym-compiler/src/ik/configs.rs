@@ -21,8 +21,8 @@
 
 use super::derive::{Signs, solve};
 use super::geometry::Arm;
-use crate::geom::{add, cross, dot, scale, sub};
 use crate::eval;
+use crate::geom::{add, cross, dot, scale, sub};
 use crate::mech::spatial::{self, Iso};
 use crate::model::{Elbow, Shoulder};
 use crate::sym::Graph;

@@ -78,11 +78,13 @@ pub fn derive_functions(
     };
     let arm = Arm::new(model, tree, spec)?;
     let map = configs::sign_map(&arm).map_err(|e| {
-        vec![Diagnostic::new(
-            format!("cannot name the configurations: {e}"),
-            spec.span.clone(),
-        )
-        .help("this is a bug in kidym or a degenerate arm; please report the model")]
+        vec![
+            Diagnostic::new(
+                format!("cannot name the configurations: {e}"),
+                spec.span.clone(),
+            )
+            .help("this is a bug in kidym or a degenerate arm; please report the model"),
+        ]
     })?;
     // The zero pose's shoulder side, for configurations that leave it open.
     let zero_side = configs::classify(&arm, &[0.0; 3])
@@ -224,11 +226,13 @@ fn raw_outputs(arm: &Arm, sol: &derive::Solution) -> Vec<ExprId> {
 }
 
 fn internal(e: crate::sym::lower::MissingInput) -> Vec<Diagnostic> {
-    vec![Diagnostic::whole_file(format!(
-        "internal error: an IK program depends on `{}`",
-        e.0
-    ))
-    .help("this is a bug in kidym; please report it with the model file")]
+    vec![
+        Diagnostic::whole_file(format!(
+            "internal error: an IK program depends on `{}`",
+            e.0
+        ))
+        .help("this is a bug in kidym; please report it with the model file"),
+    ]
 }
 
 /// The coordinates, in the tool body's frame, of the points `pts` (fixed to the tool's link).

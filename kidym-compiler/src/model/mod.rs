@@ -9,6 +9,7 @@
 //! The format is documented key by key in `docs/model-format.md`.
 
 pub mod diagnostic;
+mod elements;
 pub mod expr;
 mod expr_graph;
 pub mod names;
@@ -17,7 +18,6 @@ mod source;
 pub mod suggest;
 mod validate;
 mod validate_bodies;
-mod validate_elements;
 mod validate_ik;
 mod validate_limits;
 mod validate_motion;

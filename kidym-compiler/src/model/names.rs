@@ -109,6 +109,12 @@ pub enum NameKind {
     Coordinate,
     /// A parameter: a name in expressions, folded to a number.
     Parameter,
+    /// A body: a string of `BODIES`; `base` is the absolute frame.
+    Body,
+    /// A point: a string of `POINTS`, and the inputs `<name>_x`, `_y`, `_z`.
+    Point,
+    /// A drive: a string of `DRIVES`.
+    Drive,
     /// A configuration: `ik_<name>`.
     Configuration,
     /// A motion: `motion_<name>`.
@@ -155,7 +161,11 @@ pub fn check(kind: NameKind, name: &str) -> Option<Refusal> {
             if !is_identifier(name) || (RUST_KEYWORDS.contains(&name) && name != "_") {
                 refuse("is not an identifier", label, help)
             } else if name == "_" {
-                refuse("is the wildcard `_`, which cannot name a module", label, help)
+                refuse(
+                    "is the wildcard `_`, which cannot name a module",
+                    label,
+                    help,
+                )
             } else if CRATES.contains(&name) {
                 refuse(
                     &format!("is the name of the crate `{name}`"),
@@ -220,6 +230,26 @@ pub fn check(kind: NameKind, name: &str) -> Option<Refusal> {
             label: "not a free identifier".into(),
             help: "parameter names are identifiers other than t, pi and the function names".into(),
         }),
+        NameKind::Body => (name == "base" || !is_identifier(name)).then(|| Refusal {
+            reason: "is not usable".into(),
+            label: if name == "base" {
+                "`base` is the absolute frame"
+            } else {
+                "not an identifier"
+            }
+            .into(),
+            help: "name bodies with identifiers other than `base`, e.g. \"link1\"".into(),
+        }),
+        NameKind::Point => (!is_identifier(name)).then(|| Refusal {
+            reason: "is not an identifier".into(),
+            label: "not an identifier".into(),
+            help: "name points like K, tip, E".into(),
+        }),
+        NameKind::Drive => (!is_identifier(name)).then(|| Refusal {
+            reason: "is not an identifier".into(),
+            label: "not an identifier".into(),
+            help: "name drives like M1, F_lift".into(),
+        }),
         NameKind::Configuration => {
             if !is_identifier(name) {
                 refuse(
@@ -231,7 +261,9 @@ pub fn check(kind: NameKind, name: &str) -> Option<Refusal> {
                 refuse(
                     &format!("would name the function `ik_{name}`"),
                     "taken by a generated function",
-                    &format!("`ik_{name}` computes every configuration at once: rename the configuration, e.g. lun, upper, elbow_down"),
+                    &format!(
+                        "`ik_{name}` computes every configuration at once: rename the configuration, e.g. lun, upper, elbow_down"
+                    ),
                 )
             } else {
                 None
@@ -251,9 +283,10 @@ mod tests {
 
     #[test]
     fn coordinates_that_break_generated_code_are_refused() {
-        for n in ["DOF", "NAME", "Model", "Motion", "None", "Some", "Ok", "Err", "_", "Self",
-            "SOURCE", "fn", "t", "sin", "q1_v", "1q"]
-        {
+        for n in [
+            "DOF", "NAME", "Model", "Motion", "None", "Some", "Ok", "Err", "_", "Self", "SOURCE",
+            "fn", "t", "sin", "q1_v", "1q",
+        ] {
             assert!(check(NameKind::Coordinate, n).is_some(), "{n}");
         }
         for n in ["q1", "dof", "none", "model", "s_q1", "points", "arr", "_q"] {

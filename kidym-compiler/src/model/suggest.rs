@@ -116,7 +116,10 @@ mod tests {
         assert_eq!(closest("lnk2", ["link1", "link2", "base"]), Some("link2"));
         assert_eq!(closest("zzzz", ["link1"]), None);
         // Case first: `Rz` is `rz`, not `tz`.
-        assert_eq!(closest("Rz", ["tx", "ty", "tz", "rx", "ry", "rz"]), Some("rz"));
+        assert_eq!(
+            closest("Rz", ["tx", "ty", "tz", "rx", "ry", "rz"]),
+            Some("rz")
+        );
         assert_eq!(closest_by_case_if_short("k", ["e", "d"]), None);
         assert_eq!(closest_by_case_if_short("k", ["K", "d"]), Some("K"));
     }

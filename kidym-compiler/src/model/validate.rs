@@ -3,8 +3,8 @@
 use super::Model;
 use super::diagnostic::{Diagnostic, Diagnostics};
 use super::expr::{Expr, Span};
-use super::schema::{RawFile, Str};
 use super::names::{self, NameKind};
+use super::schema::{RawFile, Str};
 use super::suggest::{did_you_mean, shown};
 use std::collections::{HashMap, HashSet};
 use toml::Spanned;
@@ -159,6 +159,9 @@ pub(crate) struct Ctx<'a> {
     pub(crate) excused: HashSet<usize>,
     /// The `let` helpers of the motion being validated, in order.
     pub(crate) helpers: Vec<(String, Expr)>,
+    /// Bodies of the file left out of the model because of a reported error (a parent
+    /// loop, an unknown parent).
+    pub(crate) dropped_bodies: HashSet<String>,
     /// Helpers of that motion whose definition failed (already reported): uses of them
     /// fail silently.
     pub(crate) failed_helpers: HashSet<String>,
@@ -177,6 +180,7 @@ impl<'a> Ctx<'a> {
             excused: HashSet::new(),
             helpers: Vec::new(),
             failed_helpers: HashSet::new(),
+            dropped_bodies: HashSet::new(),
         }
     }
 

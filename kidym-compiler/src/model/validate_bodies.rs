@@ -2,8 +2,8 @@
 
 use super::diagnostic::Diagnostic;
 use super::expr::{Expr, Span};
+use super::names::NameKind;
 use super::schema::{NumList, RawBody, RawFile, Str};
-use super::names::is_identifier;
 use super::source::{self, RawStep, STEP_HELP};
 use super::suggest::{closest, did_you_mean};
 use super::validate::{Ctx, Scope};
@@ -18,20 +18,10 @@ impl Ctx<'_> {
         let mut names: HashMap<String, usize> = HashMap::new();
         for (i, b) in raw.iter().enumerate() {
             let n = b.get_ref().name.get_ref();
-            if n == "base" || !is_identifier(n) {
-                self.error(
-                    Diagnostic::new(
-                        format!("body name `{n}` is not usable"),
-                        b.get_ref().name.span(),
-                    )
-                    .label(if n == "base" {
-                        "`base` is the absolute frame"
-                    } else {
-                        "not an identifier"
-                    })
-                    .help("name bodies with identifiers other than `base`, e.g. \"link1\""),
-                );
-            } else if names.contains_key(n) {
+            if !self.name_ok(NameKind::Body, "body", n, b.get_ref().name.span()) {
+                continue;
+            }
+            if names.contains_key(n) {
                 self.error(
                     Diagnostic::new(
                         format!("two bodies are named `{n}`"),
@@ -131,6 +121,12 @@ impl Ctx<'_> {
                 k = j;
             }
         }
+        // Bodies left out of the tree (their parents reported): references to them are not
+        // reported again as unknown.
+        self.dropped_bodies = (0..raw.len())
+            .filter(|&i| !placed[i])
+            .map(|i| raw[i].get_ref().name.get_ref().clone())
+            .collect();
         let new_index: HashMap<usize, usize> =
             order.iter().enumerate().map(|(n, &o)| (o, n)).collect();
         let mut bodies = Vec::new();
@@ -480,15 +476,7 @@ impl Ctx<'_> {
         let mut out: Vec<Point> = Vec::new();
         for (k, p) in &raw.points {
             let name = k.get_ref();
-            if !is_identifier(name) {
-                self.error(
-                    Diagnostic::new(
-                        format!("point name `{name}` is not an identifier"),
-                        k.span(),
-                    )
-                    .label("not an identifier")
-                    .help("name points like K, tip, E"),
-                );
+            if !self.name_ok(NameKind::Point, "point", name, k.span()) {
                 continue;
             }
             let p = p.get_ref();
@@ -512,6 +500,7 @@ impl Ctx<'_> {
         let n = s.get_ref();
         match bodies.iter().position(|b| &b.name == n) {
             Some(i) => Some(i),
+            None if self.dropped_bodies.contains(n) => None,
             None => {
                 let known: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();
                 let help = did_you_mean(n, known.iter().copied(), "", || {

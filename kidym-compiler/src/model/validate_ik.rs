@@ -1,8 +1,8 @@
 //! Validation of `[ik]` and `[configurations]`.
 
 use super::diagnostic::Diagnostic;
-use super::schema::{RawConfiguration, RawFile, Str};
 use super::names::NameKind;
+use super::schema::{RawConfiguration, RawFile, Str};
 use super::suggest::{closest, closest_by_case_if_short, did_you_mean, shown};
 use super::validate::Ctx;
 use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
@@ -41,9 +41,12 @@ impl Ctx<'_> {
                 || format!("the solvers are: {list}"),
             );
             self.error(
-                Diagnostic::new(format!("unknown IK solver `{}`", shown(solver)), spec.solver.span())
-                    .label("not a solver")
-                    .help(help),
+                Diagnostic::new(
+                    format!("unknown IK solver `{}`", shown(solver)),
+                    spec.solver.span(),
+                )
+                .label("not a solver")
+                .help(help),
             );
             ok = false;
         }
@@ -82,8 +85,21 @@ impl Ctx<'_> {
             None => Some(30),
         };
         let configurations = self.configurations(raw);
-        let (Some(tool), Some(tolerance), Some(point_tolerance), Some(max_iterations), Some(configurations), true) =
-            (tool, tolerance, point_tolerance, max_iterations, configurations, ok)
+        let (
+            Some(tool),
+            Some(tolerance),
+            Some(point_tolerance),
+            Some(max_iterations),
+            Some(configurations),
+            true,
+        ) = (
+            tool,
+            tolerance,
+            point_tolerance,
+            max_iterations,
+            configurations,
+            ok,
+        )
         else {
             return None;
         };
@@ -224,6 +240,9 @@ impl Ctx<'_> {
         let name = t.get_ref();
         if let Some(i) = model.bodies.iter().position(|b| &b.name == name) {
             return Some(i);
+        }
+        if self.dropped_bodies.contains(name) {
+            return None;
         }
         let known: Vec<&str> = model.bodies.iter().map(|b| b.name.as_str()).collect();
         let fit = tool_candidates(model);

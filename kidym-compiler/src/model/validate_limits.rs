@@ -79,10 +79,12 @@ impl Ctx<'_> {
                 let mut known: Vec<&str> =
                     model.coordinates.iter().map(|c| c.name.as_str()).collect();
                 known.extend(model.drives.iter().map(|d| d.name.as_str()));
-                let help = did_you_mean(name, known.iter().copied(), "", || format!(
+                let help = did_you_mean(name, known.iter().copied(), "", || {
+                    format!(
                         "limits are keyed by coordinates and drives: {}",
                         known.join(", ")
-                    ));
+                    )
+                });
                 self.error(
                     Diagnostic::new(
                         format!("`{name}` in [limits] is neither a coordinate nor a drive"),

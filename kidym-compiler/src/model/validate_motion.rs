@@ -2,8 +2,8 @@
 
 use super::diagnostic::Diagnostic;
 use super::expr::Expr;
-use super::schema::{RawFile, RawMotion};
 use super::names::NameKind;
+use super::schema::{RawFile, RawMotion};
 use super::source;
 use super::suggest::did_you_mean;
 use super::validate::{Ctx, Scope};
