@@ -273,13 +273,11 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Vec<Diagnostic>> {
             })
             .collect();
         let program = m.g.lower(name, &inputs, &outputs).map_err(|e| {
-            vec![
-                Diagnostic::whole_file(format!(
-                    "internal error: `{name}` depends on `{}`, which is not one of its inputs",
-                    e.0
-                ))
-                .help("this is a bug in kidym; please report it with the model file"),
-            ]
+            Diagnostic::whole_file(format!(
+                "internal error: `{name}` depends on `{}`, which is not one of its inputs",
+                e.0
+            ))
+            .help("this is a bug in kidym; please report it with the model file")
         })?;
         functions.push(Function {
             name: name.to_string(),
@@ -290,22 +288,24 @@ fn derive(model: Model, source: &str) -> Result<Compiled, Vec<Diagnostic>> {
         });
     }
     // The IK's and the motions' problems are independent: both are reported.
-    let (ik, motions) = (
+    let (ik, motions) = match (
         crate::ik::derive_functions(&model, &m.tree),
         crate::motion::derive_functions(&model, &m.tree),
-    );
-    let (ik, motions) = match (ik, motions) {
-        (Ok(ik), Ok(motions)) => (ik, motions),
+    ) {
         (Err(mut e), Err(more)) => {
             e.extend(more);
             return Err(e);
         }
         (Err(e), _) | (_, Err(e)) => return Err(e),
+        (Ok(ik), Ok(motions)) => (ik, motions),
     };
-    let ik = ik.map(|(ik, f)| {
-        functions.extend(f);
-        ik
-    });
+    let ik = match ik {
+        Some((ik, f)) => {
+            functions.extend(f);
+            Some(ik)
+        }
+        None => None,
+    };
     functions.extend(motions);
     drop(m);
     Ok(Compiled {

@@ -69,13 +69,11 @@ pub fn derive_functions(model: &Model, tree: &JointTree) -> Result<Vec<Function>
         let program = g
             .lower(&format!("motion_{}", m.name), &[tv], &outputs)
             .map_err(|e| {
-                vec![
-                    Diagnostic::whole_file(format!(
-                        "internal error: motion `{}` depends on `{}`",
-                        m.name, e.0
-                    ))
-                    .help("this is a bug in kidym; please report it with the model file"),
-                ]
+                Diagnostic::whole_file(format!(
+                    "internal error: motion `{}` depends on `{}`",
+                    m.name, e.0
+                ))
+                .help("this is a bug in kidym; please report it with the model file")
             })?;
         let how = if matches!(m.law, MotionLaw::Pose(_)) {
             "its pose law"

@@ -78,13 +78,11 @@ pub fn derive_functions(
     };
     let arm = Arm::new(model, tree, spec)?;
     let map = configs::sign_map(&arm).map_err(|e| {
-        vec![
-            Diagnostic::new(
-                format!("cannot name the configurations: {e}"),
-                spec.span.clone(),
-            )
-            .help("this is a bug in kidym or a degenerate arm; please report the model"),
-        ]
+        Diagnostic::new(
+            format!("cannot name the configurations: {e}"),
+            spec.span.clone(),
+        )
+        .help("this is a bug in kidym or a degenerate arm; please report the model")
     })?;
     // The zero pose's shoulder side, for configurations that leave it open.
     let zero_side = configs::classify(&arm, &[0.0; 3])
@@ -107,9 +105,9 @@ pub fn derive_functions(
             } else {
                 &names[k]
             };
-            return Err(vec![Diagnostic::new(format!("configurations `{}` and `{}` are the same", names[k], c.name), spec.span.clone())
+            return Err(Diagnostic::new(format!("configurations `{}` and `{}` are the same", names[k], c.name), spec.span.clone())
                 .label("two names for one solution")
-                .help(format!("`{open}` leaves the shoulder open, which means the zero pose's side ({zero_side:?}); give each configuration a different combination of shoulder, elbow and wrist"))]);
+                .help(format!("`{open}` leaves the shoulder open, which means the zero pose's side ({zero_side:?}); give each configuration a different combination of shoulder, elbow and wrist")).into());
         }
         names.push(c.name.clone());
         signs.push(sg);
@@ -181,7 +179,7 @@ pub fn derive_functions(
         let body = tool_points(model, tree, spec.tool, pts);
         for &p in &pts {
             if tree.bodies[model.points[p].body].node != tool_at.node {
-                return Err(vec![Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it")]);
+                return Err(Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it").into());
             }
         }
         let (r, p, status) = points::pose_from_points(&mut g, body, [world[0], world[1], world[2]]);
@@ -225,14 +223,12 @@ fn raw_outputs(arm: &Arm, sol: &derive::Solution) -> Vec<ExprId> {
     q.iter().chain(sol.status.iter()).copied().collect()
 }
 
-fn internal(e: crate::sym::lower::MissingInput) -> Vec<Diagnostic> {
-    vec![
-        Diagnostic::whole_file(format!(
-            "internal error: an IK program depends on `{}`",
-            e.0
-        ))
-        .help("this is a bug in kidym; please report it with the model file"),
-    ]
+fn internal(e: crate::sym::lower::MissingInput) -> Diagnostic {
+    Diagnostic::whole_file(format!(
+        "internal error: an IK program depends on `{}`",
+        e.0
+    ))
+    .help("this is a bug in kidym; please report it with the model file")
 }
 
 /// The coordinates, in the tool body's frame, of the points `pts` (fixed to the tool's link).

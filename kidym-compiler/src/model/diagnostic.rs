@@ -127,6 +127,14 @@ impl Diagnostics {
     }
 }
 
+/// One problem as a list of them, so that `?` passes a single diagnostic on where every
+/// problem is collected.
+impl From<Diagnostic> for Vec<Diagnostic> {
+    fn from(d: Diagnostic) -> Self {
+        vec![d]
+    }
+}
+
 impl fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.render())
