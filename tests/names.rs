@@ -12,7 +12,9 @@ kidym::model!("tests/data/names_near_reserved.toml");
 fn names_next_to_the_reserved_ones_compile() {
     assert_eq!(
         near_reserved::COORDINATES,
-        ["q", "s_q", "c_q", "none", "dof", "Model_", "points", "arr", "qd"]
+        [
+            "q", "s_q", "c_q", "none", "dof", "Model_", "points", "arr", "qd"
+        ]
     );
     assert_eq!(near_reserved::BODIES[0], "DOF");
     assert_eq!(near_reserved::POINTS, ["None"]);
@@ -21,7 +23,8 @@ fn names_next_to_the_reserved_ones_compile() {
     let qdd: [f64; 9] = std::array::from_fn(|i| 0.2 - 0.03 * i as f64);
     let compiled = near_reserved::inverse_dynamics(0.0, &q, &qd, &qdd);
     let text = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/names_near_reserved.toml"),
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/names_near_reserved.toml"),
     )
     .unwrap();
     let c = kidym::compiler::compile("names_near_reserved.toml", &text).unwrap();

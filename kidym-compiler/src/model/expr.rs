@@ -396,7 +396,7 @@ impl<'a> Parser<'a> {
                 (None, None) => format!("the functions are: {list}"),
             };
             return Err(SyntaxError {
-                message: format!("unknown function `{name}`"),
+                message: format!("unknown function `{}`", super::suggest::shown(&name)),
                 span: name_span,
                 help: Some(help),
             });

@@ -87,6 +87,15 @@ pub fn shown(name: &str) -> Cow<'_, str> {
     }
 }
 
+/// Names for a list in a help text, each cut like [`shown`], joined by commas.
+pub fn listing<S: AsRef<str>>(names: &[S]) -> String {
+    names
+        .iter()
+        .map(|n| shown(n.as_ref()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Levenshtein distance, one row at a time.
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
@@ -133,5 +142,26 @@ mod tests {
         assert!(t.elapsed().as_secs_f64() < 1.0);
         assert!(shown(&long).len() < 80);
         assert_eq!(shown("link1"), "link1");
+    }
+
+    #[test]
+    fn a_model_with_huge_names_is_answered_quickly_and_briefly() {
+        let long = "b".repeat(10_000);
+        let mut text = String::from("[model]\nname = \"m\"\ncoordinates = [\"q\"]\n");
+        for i in 0..20 {
+            text += &format!("[[body]]\nname = \"{long}{i}\"\nframe = \"rz(q)\"\nmass = 1\n");
+        }
+        text +=
+            &format!("[[body]]\nname = \"x\"\nparent = \"{long}x\"\nframe = \"tx(1)\"\nmass = 1\n");
+        let t = std::time::Instant::now();
+        let err = crate::model::parse_model("m.toml", &text).unwrap_err();
+        assert!(t.elapsed().as_secs_f64() < 2.0);
+        let d = err
+            .list
+            .iter()
+            .find(|d| d.message.starts_with("unknown parent"))
+            .unwrap();
+        let said = d.message.len() + d.help.as_ref().map_or(0, String::len);
+        assert!(said < 2_000, "{said} bytes");
     }
 }

@@ -77,7 +77,7 @@ fn toml_error(e: &toml::de::Error, source: &str) -> Diagnostic {
                 false => format!("remove the key or use one of: {list}"),
             },
         );
-        return Diagnostic::new(format!("unknown key `{key}`"), span)
+        return Diagnostic::new(format!("unknown key `{}`", shown(key)), span)
             .label("not a key of this table")
             .help(help);
     }

@@ -5,7 +5,7 @@ use super::expr::{Expr, Span};
 use super::names::NameKind;
 use super::schema::{NumList, RawBody, RawFile, Str};
 use super::source::{self, RawStep, STEP_HELP};
-use super::suggest::{closest, did_you_mean};
+use super::suggest::{closest, did_you_mean, listing, shown};
 use super::validate::{Ctx, Scope};
 use super::{Affine, Body, Coordinate, JointKind, Point, Step, StepKind};
 use crate::sym::Graph;
@@ -48,13 +48,16 @@ impl Ctx<'_> {
                         let help = did_you_mean(p.get_ref(), known.iter().copied(), "", || {
                             format!(
                                 "the parent is `base` or one of the bodies: {}",
-                                known.join(", ")
+                                listing(&known)
                             )
                         });
                         self.error(
-                            Diagnostic::new(format!("unknown parent `{}`", p.get_ref()), p.span())
-                                .label(format!("no body is named `{}`", p.get_ref()))
-                                .help(help),
+                            Diagnostic::new(
+                                format!("unknown parent `{}`", shown(p.get_ref())),
+                                p.span(),
+                            )
+                            .label(format!("no body is named `{}`", p.get_ref()))
+                            .help(help),
                         );
                         None
                     }
@@ -269,7 +272,7 @@ impl Ctx<'_> {
                 };
                 self.error(
                     Diagnostic::new(
-                        format!("unknown elementary transform `{other}`"),
+                        format!("unknown elementary transform `{}`", shown(other)),
                         r.name_span.clone(),
                     )
                     .label("not a shift or rotation")
@@ -504,10 +507,10 @@ impl Ctx<'_> {
             None => {
                 let known: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();
                 let help = did_you_mean(n, known.iter().copied(), "", || {
-                    format!("the bodies are: {}", known.join(", "))
+                    format!("the bodies are: {}", listing(&known))
                 });
                 self.error(
-                    Diagnostic::new(format!("unknown body `{n}`"), s.span())
+                    Diagnostic::new(format!("unknown body `{}`", shown(n)), s.span())
                         .label("no body of this name")
                         .help(help),
                 );

@@ -3,7 +3,7 @@
 use super::diagnostic::Diagnostic;
 use super::names::NameKind;
 use super::schema::{RawConfiguration, RawFile, Str};
-use super::suggest::{closest, closest_by_case_if_short, did_you_mean, shown};
+use super::suggest::{closest, closest_by_case_if_short, did_you_mean, listing, shown};
 use super::validate::Ctx;
 use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
 use crate::geom::{Iso, cross, distance, norm, sub};
@@ -246,7 +246,7 @@ impl Ctx<'_> {
         }
         let known: Vec<&str> = model.bodies.iter().map(|b| b.name.as_str()).collect();
         let fit = tool_candidates(model);
-        let list = known.join(", ");
+        let list = listing(&known);
         let help = did_you_mean(
             name,
             known.iter().copied(),
@@ -260,7 +260,7 @@ impl Ctx<'_> {
             },
         );
         self.error(
-            Diagnostic::new(format!("unknown tool body `{name}`"), t.span())
+            Diagnostic::new(format!("unknown tool body `{}`", shown(name)), t.span())
                 .label("no body of this name")
                 .help(help),
         );
@@ -326,11 +326,11 @@ impl Ctx<'_> {
                 let suggestion = closest_by_case_if_short(name, known.iter().copied());
                 let help = match suggestion {
                     _ if known.is_empty() => "define the points in [points], e.g. K = { body = \"link6\", at = [0, 0, 0] }".to_string(),
-                    Some(c) => format!("did you mean `{c}`? the points are: {}", known.join(", ")),
-                    None => format!("the points are: {}", known.join(", ")),
+                    Some(c) => format!("did you mean `{c}`? the points are: {}", listing(&known)),
+                    None => format!("the points are: {}", listing(&known)),
                 };
                 self.error(
-                    Diagnostic::new(format!("unknown point `{name}`"), n.span())
+                    Diagnostic::new(format!("unknown point `{}`", shown(name)), n.span())
                         .label("not in [points]")
                         .help(help),
                 );
@@ -479,9 +479,12 @@ impl Ctx<'_> {
                     None => format!("{what} is {alternatives} (omitted: {default})"),
                 };
                 self.error(
-                    Diagnostic::new(format!("unknown {what} sign `{}`", s.get_ref()), s.span())
-                        .label(format!("expected {alternatives}"))
-                        .help(help),
+                    Diagnostic::new(
+                        format!("unknown {what} sign `{}`", shown(s.get_ref())),
+                        s.span(),
+                    )
+                    .label(format!("expected {alternatives}"))
+                    .help(help),
                 );
                 None
             }

@@ -3,7 +3,7 @@
 use super::Model;
 use super::diagnostic::Diagnostic;
 use super::schema::{Num, RawFile};
-use super::suggest::did_you_mean;
+use super::suggest::{did_you_mean, listing};
 use super::validate::Ctx;
 
 impl Ctx<'_> {
@@ -82,7 +82,7 @@ impl Ctx<'_> {
                 let help = did_you_mean(name, known.iter().copied(), "", || {
                     format!(
                         "limits are keyed by coordinates and drives: {}",
-                        known.join(", ")
+                        listing(&known)
                     )
                 });
                 self.error(

@@ -4,7 +4,7 @@ use super::diagnostic::Diagnostic;
 use super::expr::{Expr, ExprKind, Span, Symbol};
 use super::schema::{Num, NumList, RawNum, Str};
 use super::source;
-use super::suggest::did_you_mean;
+use super::suggest::{did_you_mean, listing, shown};
 use super::validate::{Ctx, Scope};
 use toml::Spanned;
 
@@ -83,7 +83,7 @@ impl Ctx<'_> {
         known.push("pi");
         known.sort();
         let help = did_you_mean(name, known.iter().copied(), "", || {
-            format!("the names defined here are: {}", known.join(", "))
+            format!("the names defined here are: {}", listing(&known))
         });
         let what = if scope == Scope::Constant {
             "not a parameter or constant"
@@ -93,7 +93,7 @@ impl Ctx<'_> {
             "not a parameter, coordinate or constant"
         };
         Err(Some(
-            Diagnostic::new(format!("undefined name `{name}`"), span.clone())
+            Diagnostic::new(format!("undefined name `{}`", shown(name)), span.clone())
                 .label(what)
                 .help(help),
         ))

@@ -5,6 +5,7 @@ use crate::model::diagnostic::Diagnostic;
 use crate::model::expr::{Expr, ExprKind};
 use crate::model::schema::Num;
 use crate::model::schema::RawElement;
+use crate::model::suggest::shown;
 use crate::model::validate::Ctx;
 use crate::model::validate::Scope;
 use crate::model::{Force, ForceFrame, Model};
@@ -41,7 +42,7 @@ impl Ctx<'_> {
             None | Some(("world", _)) => ForceFrame::World,
             Some(("body", _)) => ForceFrame::Body,
             Some((other, span)) => {
-                self.error(Diagnostic::new(format!("unknown force frame `{other}`"), span).label("not a frame").help("frame is \"world\" (absolute axes, the default) or \"body\" (the body's axes)"));
+                self.error(Diagnostic::new(format!("unknown force frame `{}`", shown(other)), span).label("not a frame").help("frame is \"world\" (absolute axes, the default) or \"body\" (the body's axes)"));
                 return;
             }
         };

@@ -10,7 +10,7 @@ mod spring;
 
 use super::diagnostic::Diagnostic;
 use super::schema::{Num, RawElement, RawFile, Str};
-use super::suggest::did_you_mean;
+use super::suggest::{did_you_mean, listing, shown};
 use super::validate::Ctx;
 use super::{Drive, Model};
 use toml::Spanned;
@@ -116,9 +116,12 @@ impl Ctx<'_> {
                     || format!("the kinds are: {}", kinds.join(", ")),
                 );
                 self.error(
-                    Diagnostic::new(format!("unknown element kind `{kind}`"), e.kind.span())
-                        .label("not an element kind")
-                        .help(help),
+                    Diagnostic::new(
+                        format!("unknown element kind `{}`", shown(kind)),
+                        e.kind.span(),
+                    )
+                    .label("not an element kind")
+                    .help(help),
                 );
                 continue;
             };
@@ -260,12 +263,15 @@ impl Ctx<'_> {
             None => {
                 let known: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
                 let help = did_you_mean(s.get_ref(), known.iter().copied(), "", || {
-                    format!("the coordinates are: {}", known.join(", "))
+                    format!("the coordinates are: {}", listing(&known))
                 });
                 self.error(
-                    Diagnostic::new(format!("unknown coordinate `{}`", s.get_ref()), s.span())
-                        .label("not a coordinate")
-                        .help(help),
+                    Diagnostic::new(
+                        format!("unknown coordinate `{}`", shown(s.get_ref())),
+                        s.span(),
+                    )
+                    .label("not a coordinate")
+                    .help(help),
                 );
                 None
             }

@@ -4,7 +4,7 @@ use super::Span;
 use crate::model::diagnostic::Diagnostic;
 use crate::model::schema::RawElement;
 use crate::model::schema::{Num, RawCoulomb};
-use crate::model::suggest::did_you_mean;
+use crate::model::suggest::{did_you_mean, listing, shown};
 use crate::model::validate::Ctx;
 use crate::model::{Drive, Model, Rotor};
 use toml::Spanned;
@@ -29,10 +29,10 @@ impl Ctx<'_> {
         else {
             let known: Vec<&str> = drives.iter().flatten().map(|x| x.name.as_str()).collect();
             let help = did_you_mean(d.get_ref(), known.iter().copied(), "", || {
-                format!("the drives are: {}", known.join(", "))
+                format!("the drives are: {}", listing(&known))
             });
             self.error(
-                Diagnostic::new(format!("unknown drive `{}`", d.get_ref()), d.span())
+                Diagnostic::new(format!("unknown drive `{}`", shown(d.get_ref())), d.span())
                     .label("no drive of this name")
                     .help(help),
             );
