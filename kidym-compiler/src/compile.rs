@@ -14,7 +14,10 @@ use crate::model::{self, Diagnostic, Diagnostics};
 /// ```
 pub fn compile(file: &str, source: &str) -> Result<Compiled, Diagnostics> {
     let model = model::parse_model(file, source)?;
-    let derived = catalogue::derive(&model).map_err(|d| Diagnostics::new(file, source, d))?;
+    let derived = catalogue::derive(&model).map_err(|mut d| {
+        d.sort_by_key(|d| d.span.as_ref().map_or(usize::MAX, |s| s.start));
+        Diagnostics::new(file, source, d)
+    })?;
     Ok(Compiled {
         model,
         source: source.to_string(),

@@ -19,10 +19,13 @@ const CHECKS: usize = 201;
 /// defined (finite) over its duration and, for point laws, that the points move as the
 /// rigid tool. A pose law's program gives the pose (7 numbers), a point law's the three
 /// points (9).
-pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Vec<Program>, Diagnostic> {
-    let mut out = Vec::new();
+pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Vec<Program>, Vec<Diagnostic>> {
+    let (mut out, mut errors) = (Vec::new(), Vec::new());
     for m in &model.motions {
-        check(model, tree, m)?;
+        if let Err(e) = check(model, tree, m) {
+            errors.push(e);
+            continue;
+        }
         let mut g = Graph::new();
         let t = g.var("t");
         let outputs = match &m.law {
@@ -69,7 +72,7 @@ pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Vec<Program>, 
             })?;
         out.push(program);
     }
-    Ok(out)
+    errors.is_empty().then_some(out).ok_or(errors)
 }
 
 /// A motion's laws are finite over its duration; point laws keep the tool's shape.
@@ -103,9 +106,7 @@ fn check(model: &Model, tree: &JointTree, m: &Motion) -> Result<(), Diagnostic> 
                 let Some(pts) = spec.points else { continue };
                 let body = crate::ik::tool_points(model, tree, spec.tool, pts);
                 for (a, b) in [(0, 1), (0, 2), (1, 2)] {
-                    let d = |p: &[[f64; 3]; 3]| {
-                        ((0..3).map(|i| (p[b][i] - p[a][i]).powi(2)).sum::<f64>()).sqrt()
-                    };
+                    let d = |p: &[[f64; 3]; 3]| crate::geom::distance(p[a], p[b]);
                     let (got, want) = (d(&pos), d(&body));
                     if (got - want).abs() > spec.point_tolerance {
                         let (na, nb) = (&model.points[pts[a]].name, &model.points[pts[b]].name);

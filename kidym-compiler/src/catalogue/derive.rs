@@ -53,8 +53,18 @@ pub struct Derived {
 /// Derives every function of the catalogue that `model` has.
 pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
     let mut m = Mechanics::new(model);
-    let ik = ik::derive_programs(model, &m.tree).map_err(|d| vec![d])?;
-    let motions = motion::derive_programs(model, &m.tree).map_err(|d| vec![d])?;
+    // The IK's and the motions' problems are independent: both are reported.
+    let (ik, motions) = match (
+        ik::derive_programs(model, &m.tree),
+        motion::derive_programs(model, &m.tree),
+    ) {
+        (Err(mut e), Err(more)) => {
+            e.extend(more);
+            return Err(e);
+        }
+        (Err(e), _) | (_, Err(e)) => return Err(e),
+        (Ok(ik), Ok(motions)) => (ik, motions),
+    };
     let constants = Constants::new(model, ik.as_ref().map(|p| &p.ik));
     let tool = constants.tool;
     let tool_name = model.bodies.get(tool).map_or("", |b| b.name.as_str());

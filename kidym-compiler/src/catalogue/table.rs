@@ -377,6 +377,16 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_name_rules_know_every_generated_function() {
+        // model/names.rs refuses model names that collide with generated functions; it sits
+        // below the catalogue, so this holds the two lists together.
+        use crate::model::names::GENERATED_FUNCTIONS;
+        for e in CATALOGUE.iter().filter(|e| !e.name.contains("{}")) {
+            assert!(GENERATED_FUNCTIONS.contains(&e.name), "{} not in names.rs", e.name);
+        }
+    }
+
+    #[test]
     fn every_kind_has_one_entry_and_names_are_unique() {
         for (i, e) in CATALOGUE.iter().enumerate() {
             assert_eq!(entry(e.kind), e, "{:?} has two entries", e.kind);

@@ -18,8 +18,8 @@ pub(super) struct Names {
     slots: Vec<Ident>,
 }
 
-/// Names a slot may not take: the arguments and module items a function body reads after
-/// its `let`s, and the scalar type.
+/// Names a slot may not take besides the module's items: the arguments a function body
+/// reads after its `let`s, and the scalar type.
 const RESERVED: &[&str] = &[
     "t",
     "q",
@@ -40,9 +40,16 @@ const RESERVED: &[&str] = &[
 ];
 
 /// Whether `name` can be a local variable of generated code: an identifier, not a keyword,
-/// not reserved.
+/// not reserved, and not an item of the module — a `let` of a constant's or a unit
+/// struct's name would be a pattern, one of a function's would hide it from the calls
+/// after it.
 fn usable(name: &str) -> bool {
-    !RESERVED.contains(&name) && syn::parse_str::<Ident>(name).is_ok()
+    use crate::model::names::{GENERATED_FUNCTIONS, GENERATED_ITEMS, PRELUDE_VARIANTS};
+    let taken = [RESERVED, GENERATED_ITEMS, GENERATED_FUNCTIONS, PRELUDE_VARIANTS];
+    !taken.iter().any(|list| list.contains(&name))
+        && !name.starts_with("ik_")
+        && !name.starts_with("motion_")
+        && syn::parse_str::<Ident>(name).is_ok()
 }
 
 impl Names {

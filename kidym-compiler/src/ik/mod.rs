@@ -17,7 +17,6 @@ pub mod derive;
 pub mod geometry;
 pub mod points;
 pub mod subproblems;
-pub mod vec3;
 
 use crate::mech::spatial::V3;
 use crate::mech::tree::JointTree;
@@ -85,7 +84,7 @@ pub struct IkPrograms {
 }
 
 /// Derives the IK programs of a model with `[ik]` (`None` without).
-pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkPrograms>, Diagnostic> {
+pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkPrograms>, Vec<Diagnostic>> {
     let Some(spec) = &model.ik else {
         return Ok(None);
     };
@@ -120,7 +119,7 @@ pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkProgr
             };
             return Err(Diagnostic::new(format!("configurations `{}` and `{}` are the same", names[k], c.name), spec.span.clone())
                 .label("two names for one solution")
-                .help(format!("`{open}` leaves the shoulder open, which means the zero pose's side ({zero_side:?}); give each configuration a different combination of shoulder, elbow and wrist")));
+                .help(format!("`{open}` leaves the shoulder open, which means the zero pose's side ({zero_side:?}); give each configuration a different combination of shoulder, elbow and wrist")).into());
         }
         names.push(c.name.clone());
         signs.push(sg);
@@ -183,7 +182,7 @@ pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkProgr
         let body = tool_points(model, tree, spec.tool, pts);
         for &p in &pts {
             if tree.bodies[model.points[p].body].node != tool_at.node {
-                return Err(Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it"));
+                return Err(Diagnostic::new(format!("point `{}` does not move with the tool", model.points[p].name), spec.span.clone()).help("the three points of [ik] points are fixed in the tool or a body rigidly attached to it").into());
             }
         }
         let (r, p, status) = points::pose_from_points(&mut g, body, [world[0], world[1], world[2]]);
@@ -249,12 +248,6 @@ pub fn tool_points(model: &Model, tree: &JointTree, tool: usize, pts: [usize; 3]
         let pt = &model.points[p];
         // the point in its link's frame, then in the tool frame (same link)
         let in_node = tree.bodies[pt.body].offset.apply(pt.at);
-        let inv = tool_at.offset;
-        let d = [
-            in_node[0] - inv.p[0],
-            in_node[1] - inv.p[1],
-            in_node[2] - inv.p[2],
-        ];
-        [0, 1, 2].map(|i| (0..3).map(|k| inv.r[k][i] * d[k]).sum::<f64>())
+        tool_at.offset.inverse_apply(in_node)
     })
 }

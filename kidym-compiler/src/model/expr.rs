@@ -387,7 +387,7 @@ impl<'a> Parser<'a> {
                 .filter(|f| ["sin", "cos", "tan"].contains(f));
             let help = match (
                 degrees,
-                super::source::closest(&name, known.iter().copied()),
+                super::suggest::closest(&name, known.iter().copied()),
             ) {
                 (Some(f), _) => {
                     format!("angles are in radians: write {f}(deg(x)) for x in degrees")
@@ -396,7 +396,7 @@ impl<'a> Parser<'a> {
                 (None, None) => format!("the functions are: {list}"),
             };
             return Err(SyntaxError {
-                message: format!("unknown function `{name}`"),
+                message: format!("unknown function `{}`", super::suggest::shown(&name)),
                 span: name_span,
                 help: Some(help),
             });

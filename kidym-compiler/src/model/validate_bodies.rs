@@ -2,8 +2,10 @@
 
 use super::diagnostic::Diagnostic;
 use super::expr::{Expr, Span};
+use super::names::NameKind;
 use super::schema::{NumList, RawBody, RawFile, Str};
-use super::source::{self, RawStep, STEP_HELP, closest, is_identifier};
+use super::source::{self, RawStep, STEP_HELP};
+use super::suggest::{closest, did_you_mean, listing, shown};
 use super::validate::{Ctx, Scope};
 use super::{Affine, Body, Coordinate, JointKind, Point, Step, StepKind};
 use crate::sym::Graph;
@@ -16,20 +18,10 @@ impl Ctx<'_> {
         let mut names: HashMap<String, usize> = HashMap::new();
         for (i, b) in raw.iter().enumerate() {
             let n = b.get_ref().name.get_ref();
-            if n == "base" || !is_identifier(n) {
-                self.error(
-                    Diagnostic::new(
-                        format!("body name `{n}` is not usable"),
-                        b.get_ref().name.span(),
-                    )
-                    .label(if n == "base" {
-                        "`base` is the absolute frame"
-                    } else {
-                        "not an identifier"
-                    })
-                    .help("name bodies with identifiers other than `base`, e.g. \"link1\""),
-                );
-            } else if names.contains_key(n) {
+            if !self.name_ok(NameKind::Body, "body", n, b.get_ref().name.span()) {
+                continue;
+            }
+            if names.contains_key(n) {
                 self.error(
                     Diagnostic::new(
                         format!("two bodies are named `{n}`"),
@@ -53,17 +45,19 @@ impl Ctx<'_> {
                     None => {
                         let mut known: Vec<&str> = names.keys().map(String::as_str).collect();
                         known.sort();
-                        let help = match closest(p.get_ref(), known.iter().copied()) {
-                            Some(c) => format!("did you mean `{c}`?"),
-                            None => format!(
+                        let help = did_you_mean(p.get_ref(), known.iter().copied(), "", || {
+                            format!(
                                 "the parent is `base` or one of the bodies: {}",
-                                known.join(", ")
-                            ),
-                        };
+                                listing(&known)
+                            )
+                        });
                         self.error(
-                            Diagnostic::new(format!("unknown parent `{}`", p.get_ref()), p.span())
-                                .label(format!("no body is named `{}`", p.get_ref()))
-                                .help(help),
+                            Diagnostic::new(
+                                format!("unknown parent `{}`", shown(p.get_ref())),
+                                p.span(),
+                            )
+                            .label(format!("no body is named `{}`", p.get_ref()))
+                            .help(help),
                         );
                         None
                     }
@@ -130,6 +124,12 @@ impl Ctx<'_> {
                 k = j;
             }
         }
+        // Bodies left out of the tree (their parents reported): references to them are not
+        // reported again as unknown.
+        self.dropped_bodies = (0..raw.len())
+            .filter(|&i| !placed[i])
+            .map(|i| raw[i].get_ref().name.get_ref().clone())
+            .collect();
         let new_index: HashMap<usize, usize> =
             order.iter().enumerate().map(|(n, &o)| (o, n)).collect();
         let mut bodies = Vec::new();
@@ -272,7 +272,7 @@ impl Ctx<'_> {
                 };
                 self.error(
                     Diagnostic::new(
-                        format!("unknown elementary transform `{other}`"),
+                        format!("unknown elementary transform `{}`", shown(other)),
                         r.name_span.clone(),
                     )
                     .label("not a shift or rotation")
@@ -316,7 +316,7 @@ impl Ctx<'_> {
             Some(a) => a,
             None => {
                 let v: Vec<f64> = args[..3].iter().map(|a| a.eval::<f64>(&[], 0.0)).collect();
-                let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                let len = crate::geom::norm([v[0], v[1], v[2]]);
                 if !(len.is_finite() && len > 1e-12) {
                     let span = args[0].span.start..args[2].span.end;
                     self.error(
@@ -479,15 +479,7 @@ impl Ctx<'_> {
         let mut out: Vec<Point> = Vec::new();
         for (k, p) in &raw.points {
             let name = k.get_ref();
-            if !is_identifier(name) {
-                self.error(
-                    Diagnostic::new(
-                        format!("point name `{name}` is not an identifier"),
-                        k.span(),
-                    )
-                    .label("not an identifier")
-                    .help("name points like K, tip, E"),
-                );
+            if !self.name_ok(NameKind::Point, "point", name, k.span()) {
                 continue;
             }
             let p = p.get_ref();
@@ -511,14 +503,14 @@ impl Ctx<'_> {
         let n = s.get_ref();
         match bodies.iter().position(|b| &b.name == n) {
             Some(i) => Some(i),
+            None if self.dropped_bodies.contains(n) => None,
             None => {
                 let known: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();
-                let help = match closest(n, known.iter().copied()) {
-                    Some(c) => format!("did you mean `{c}`?"),
-                    None => format!("the bodies are: {}", known.join(", ")),
-                };
+                let help = did_you_mean(n, known.iter().copied(), "", || {
+                    format!("the bodies are: {}", listing(&known))
+                });
                 self.error(
-                    Diagnostic::new(format!("unknown body `{n}`"), s.span())
+                    Diagnostic::new(format!("unknown body `{}`", shown(n)), s.span())
                         .label("no body of this name")
                         .help(help),
                 );
