@@ -29,7 +29,7 @@ macro_rules! typed_id {
             }
 
             /// Every id of a list of `len` items, in order.
-            pub fn all(len: usize) -> impl Iterator<Item = Self> {
+            pub fn all(len: usize) -> impl DoubleEndedIterator<Item = Self> + ExactSizeIterator {
                 (0..len).map(Self::new)
             }
         }
@@ -92,7 +92,7 @@ mod tests {
 
     #[test]
     fn ids_index_their_lists() {
-        let mut v = vec!["a", "b", "c"];
+        let mut v = Vec::from(["a", "b", "c"]);
         let b = BodyId::new(1);
         assert_eq!(v[b], "b");
         v[b] = "x";

@@ -26,6 +26,7 @@ pub mod catalogue;
 pub mod emit;
 pub mod eval;
 pub mod geom;
+pub mod ids;
 pub mod ik;
 pub mod mech;
 pub mod model;

@@ -25,8 +25,8 @@ impl Compiled {
         self.functions.iter().find(|f| f.name == name)
     }
 
-    /// The index of the tool body, whose pose `forward_kinematics` returns.
-    pub fn tool(&self) -> usize {
+    /// The tool body, whose pose `forward_kinematics` returns.
+    pub fn tool(&self) -> crate::ids::BodyId {
         self.constants.tool
     }
 }

@@ -5,6 +5,7 @@
 //! model or the IK for them, and neither has a default of its own.
 
 use super::table::Dims;
+use crate::ids::BodyId;
 use crate::ik::Ik;
 use crate::model::Model;
 use kidym_runtime::Motor;
@@ -14,9 +15,9 @@ use kidym_runtime::Motor;
 pub struct Constants {
     /// The sizes shapes and argument groups depend on.
     pub dims: Dims,
-    /// The index of the tool body, whose pose `forward_kinematics` returns: `[ik] tool`, or
-    /// the last body.
-    pub tool: usize,
+    /// The tool body, whose pose `forward_kinematics` returns: `[ik] tool`, or the last
+    /// body (the first id, for a model without bodies).
+    pub tool: BodyId,
     /// Range of each coordinate (`[limits]`).
     pub ranges: Vec<Option<(f64, f64)>>,
     /// Largest |rate| of each coordinate (`[limits]`).
@@ -55,7 +56,7 @@ impl Constants {
         let dof = model.dof();
         let ik = ik.zip(model.ik.as_ref()).map(|(ik, spec)| IkConstants {
             configurations: ik.names.clone(),
-            hint_coordinate: ik.arm.coordinates[3],
+            hint_coordinate: ik.arm.coordinates[3].index(),
             refine: ik.refine,
             reach_tolerance: ik.reach_tolerance(),
             point_tolerance: spec.point_tolerance,
@@ -69,16 +70,16 @@ impl Constants {
                 points: model.points.len(),
                 configurations: ik.as_ref().map_or(0, |ik| ik.configurations.len()),
             },
-            tool: model
-                .ik
-                .as_ref()
-                .map_or(model.bodies.len().saturating_sub(1), |s| s.tool),
+            tool: (model.ik.as_ref())
+                .map_or(BodyId::new(model.bodies.len().saturating_sub(1)), |s| {
+                    s.tool
+                }),
             ranges: model.coordinates.iter().map(|c| c.range).collect(),
             max_rates: model.coordinates.iter().map(|c| c.max_rate).collect(),
             drive_bounds: model.drives.iter().map(|d| d.bound).collect(),
             motors: (0..dof)
                 .map(|c| {
-                    let r = model.rotors.iter().find(|r| r.coordinate == c)?;
+                    let r = model.rotors.iter().find(|r| r.coordinate.index() == c)?;
                     let (torque_constant, resistance) = r.electric?;
                     Some(Motor {
                         ratio: r.ratio,

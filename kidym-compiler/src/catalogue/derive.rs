@@ -2,6 +2,7 @@
 
 use super::constants::Constants;
 use super::table::{self, ArgGroup, CATALOGUE, Entry, Kind, Presence, Shape};
+use crate::ids::BodyId;
 use crate::ik::{self, Ik};
 use crate::mech::Mechanics;
 use crate::model::{Diagnostic, Model, MotionLaw};
@@ -67,7 +68,10 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
     };
     let constants = Constants::new(model, ik.as_ref().map(|p| &p.ik));
     let tool = constants.tool;
-    let tool_name = model.bodies.get(tool).map_or("", |b| b.name.as_str());
+    let tool_name = model
+        .bodies
+        .get(tool.index())
+        .map_or("", |b| b.name.as_str());
     let fill = |doc: &str, name: &str| doc.replace("{tool}", tool_name).replace("{name}", name);
     let mut functions = Vec::new();
     for entry in CATALOGUE {
@@ -138,7 +142,7 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
 }
 
 /// The program of a mechanics entry.
-fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, Vec<Diagnostic>> {
+fn mechanics(m: &mut Mechanics, entry: &Entry, tool: BodyId) -> Result<Program, Vec<Diagnostic>> {
     let nb = m.tree.bodies.len();
     let has_tool = nb > 0;
     let outputs: Vec<ExprId> = match entry.kind {
@@ -149,7 +153,7 @@ fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, V
         Kind::DissipatedPower => vec![m.dissipated_power()],
         Kind::ExternalPower => vec![m.external_power()],
         Kind::ForwardKinematics if has_tool => m.body_pose(tool).to_vec(),
-        Kind::BodyPoses => (0..nb).flat_map(|b| m.body_pose(b)).collect(),
+        Kind::BodyPoses => BodyId::all(nb).flat_map(|b| m.body_pose(b)).collect(),
         Kind::Points => {
             let model = m.model;
             let mut out = Vec::new();

@@ -382,7 +382,11 @@ mod tests {
         // below the catalogue, so this holds the two lists together.
         use crate::model::names::GENERATED_FUNCTIONS;
         for e in CATALOGUE.iter().filter(|e| !e.name.contains("{}")) {
-            assert!(GENERATED_FUNCTIONS.contains(&e.name), "{} not in names.rs", e.name);
+            assert!(
+                GENERATED_FUNCTIONS.contains(&e.name),
+                "{} not in names.rs",
+                e.name
+            );
         }
     }
 

@@ -42,7 +42,7 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
     });
     let rates = k.max_rates.iter().map(|&r| some(r));
     let bounds = k.drive_bounds.iter().map(|&b| some(b));
-    let tool = Literal::usize_unsuffixed(k.tool);
+    let tool = Literal::usize_unsuffixed(k.tool.index());
     let include = model_path.map(|p| {
         quote! {
             /// The model file this module was generated from.

@@ -6,6 +6,7 @@
 //! conditions then hold at every pose (each is kept by the joints' own rotations).
 
 use crate::geom::{cross, dot, norm, sub};
+use crate::ids::{CoordinateId, NodeId};
 use crate::mech::spatial::Iso;
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, IkSpec, JointKind, Model};
@@ -14,7 +15,7 @@ use crate::model::{Diagnostic, IkSpec, JointKind, Model};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arm {
     /// Coordinate of joint i (chain order).
-    pub coordinates: [usize; 6],
+    pub coordinates: [CoordinateId; 6],
     /// Joint i turns by `scale[i] · q` (±1).
     pub scale: [f64; 6],
     /// Constant transform from joint i−1's frame to the frame just before joint i.
@@ -108,11 +109,14 @@ impl Arm {
             // The joints are not there to judge the rest.
             return Err(errors);
         }
-        let name = |i: usize| model.coordinates[tree.nodes[i].coordinate].name.clone();
+        let name = |i: NodeId| model.coordinates[tree.nodes[i].coordinate].name.clone();
         // "joint 3 (`q3`, in body `link3`)": where to look in the file.
         let joint = |i: usize| {
             let c = &model.coordinates[tree.nodes[i].coordinate];
-            let body = model.bodies.get(c.body).map_or("?", |b| b.name.as_str());
+            let body = model
+                .bodies
+                .get(c.body.index())
+                .map_or("?", |b| b.name.as_str());
             format!("joint {} (`{}`, in body `{body}`)", i + 1, c.name)
         };
         // Not one chain: the axes are not numbered, the geometry cannot be judged.
@@ -127,10 +131,10 @@ impl Arm {
                     family,
                 );
             }
-            let want = if i == 0 { None } else { Some(i - 1) };
+            let want = i.checked_sub(1).map(NodeId::new);
             if n.parent != want {
                 let parent = n.parent.map_or("the base".to_string(), |p| {
-                    format!("joint {} (`{}`)", p + 1, name(p))
+                    format!("joint {} (`{}`)", p.index() + 1, name(p))
                 });
                 chain = false;
                 fail!(
@@ -147,8 +151,8 @@ impl Arm {
                         "{} turns by {}·{}, not by ±{}",
                         joint(i),
                         n.scale,
-                        name(i),
-                        name(i)
+                        name(NodeId::new(i)),
+                        name(NodeId::new(i))
                     ),
                     "the solver needs each joint angle to be ±(its coordinate) plus a constant, e.g. rz(q1) or rz(-q1 + deg(90)); a gear between motor and joint is a rotor element's ratio",
                 );
@@ -158,7 +162,7 @@ impl Arm {
             return Err(errors);
         }
         let tool_at = tree.bodies[spec.tool];
-        if tool_at.node != Some(5) {
+        if tool_at.node != Some(NodeId::new(5)) {
             fail!(
                 format!(
                     "the tool body `{}` does not move with {}",
@@ -177,7 +181,10 @@ impl Arm {
         let pair = |a: usize, b: usize| {
             let of = |i: usize| {
                 let c = &model.coordinates[tree.nodes[i].coordinate];
-                let body = model.bodies.get(c.body).map_or("?", |b| b.name.as_str());
+                let body = model
+                    .bodies
+                    .get(c.body.index())
+                    .map_or("?", |b| b.name.as_str());
                 format!("`{}` in `{body}`", c.name)
             };
             format!("axes {} and {} (of {} and {})", a + 1, b + 1, of(a), of(b))

@@ -18,6 +18,7 @@ pub mod geometry;
 pub mod points;
 pub mod subproblems;
 
+use crate::ids::{BodyId, PointId};
 use crate::mech::spatial::V3;
 use crate::mech::tree::JointTree;
 use crate::model::{Diagnostic, Elbow, Model, Shoulder, Wrist};
@@ -84,7 +85,10 @@ pub struct IkPrograms {
 }
 
 /// Derives the IK programs of a model with `[ik]` (`None` without).
-pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkPrograms>, Vec<Diagnostic>> {
+pub fn derive_programs(
+    model: &Model,
+    tree: &JointTree,
+) -> Result<Option<IkPrograms>, Vec<Diagnostic>> {
     let Some(spec) = &model.ik else {
         return Ok(None);
     };
@@ -242,7 +246,12 @@ fn internal(e: crate::sym::lower::MissingInput) -> Diagnostic {
 }
 
 /// The coordinates, in the tool body's frame, of the points `pts` (fixed to the tool's link).
-pub fn tool_points(model: &Model, tree: &JointTree, tool: usize, pts: [usize; 3]) -> [[f64; 3]; 3] {
+pub fn tool_points(
+    model: &Model,
+    tree: &JointTree,
+    tool: BodyId,
+    pts: [PointId; 3],
+) -> [[f64; 3]; 3] {
     let tool_at = tree.bodies[tool];
     pts.map(|p| {
         let pt = &model.points[p];

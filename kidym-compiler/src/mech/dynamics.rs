@@ -13,6 +13,7 @@
 
 use super::Mechanics;
 use super::spatial::{self, V3};
+use crate::ids::{CoordinateId, NodeId};
 use crate::model::{ForceFrame, JointKind};
 use crate::sym::{ExprId, Func};
 
@@ -31,7 +32,7 @@ pub struct NodeMotion {
 #[derive(Clone, Copy, Debug)]
 pub struct NodeLoad {
     /// The node.
-    pub node: usize,
+    pub node: NodeId,
     /// Point of application, node frame.
     pub point: V3,
     /// Force, node frame.
@@ -46,7 +47,7 @@ impl Mechanics<'_> {
         let n = self.tree.nodes.len();
         let mut out: Vec<NodeMotion> = Vec::with_capacity(n);
         let gravity = self.model.gravity;
-        for k in 0..n {
+        for k in NodeId::all(n) {
             let node = self.tree.nodes[k].clone();
             let (r_mat, r) = self.joint(k);
             let (_, rate, accel) = self.joint_amount(k);
@@ -97,7 +98,7 @@ impl Mechanics<'_> {
 
     /// What a node's values are called in generated code: the first body that moves with
     /// it (its values are in that body's joint frame), else its coordinate.
-    pub fn node_label(&self, k: usize) -> String {
+    pub fn node_label(&self, k: NodeId) -> String {
         let first = (self.tree.bodies.iter()).position(|b| b.node == Some(k));
         match first {
             Some(b) => self.model.bodies[b].name.clone(),
@@ -162,6 +163,7 @@ impl Mechanics<'_> {
         tau.into_iter()
             .enumerate()
             .map(|(i, t)| {
+                let i = CoordinateId::new(i);
                 let extra = self.element_terms(i);
                 let drive = self.g.add(t, extra);
                 self.g.rename(drive, self.model.drives[i].name.clone());
@@ -175,7 +177,7 @@ impl Mechanics<'_> {
         let n = self.tree.nodes.len();
         let mut force: Vec<V3> = Vec::with_capacity(n);
         let mut moment: Vec<V3> = Vec::with_capacity(n);
-        for (k, mo) in motions.iter().enumerate() {
+        for (k, mo) in NodeId::all(n).zip(&motions) {
             let node = &self.tree.nodes[k];
             let (m, h, inertia) = (node.mass, node.first_moment, node.inertia);
             let g = &mut self.g;
@@ -200,7 +202,7 @@ impl Mechanics<'_> {
             force.push(f);
             moment.push(nn);
         }
-        for k in (0..n).rev() {
+        for k in NodeId::all(n).rev() {
             if let Some(p) = self.tree.nodes[k].parent {
                 let (r_mat, r) = self.joint(k);
                 let g = &mut self.g;
@@ -212,13 +214,13 @@ impl Mechanics<'_> {
                 moment[p] = spatial::vadd(g, s, rxf);
             }
         }
-        for k in 0..n {
+        for k in NodeId::all(n) {
             let label = self.node_label(k);
             self.g.name3(force[k], &format!("f_{label}"));
             self.g.name3(moment[k], &format!("n_{label}"));
         }
         let mut tau = vec![self.g.zero(); self.model.dof()];
-        for k in 0..n {
+        for k in NodeId::all(n) {
             let node = &self.tree.nodes[k];
             let along = match node.kind {
                 JointKind::Revolute => moment[k],
@@ -246,7 +248,7 @@ impl Mechanics<'_> {
     }
 
     /// What the elements on coordinate `i` add to its drive.
-    fn element_terms(&mut self, i: usize) -> ExprId {
+    fn element_terms(&mut self, i: CoordinateId) -> ExprId {
         let model = self.model;
         let (q, qd, qdd) = (self.q[i], self.qd[i], self.qdd[i]);
         let mut terms = Vec::new();

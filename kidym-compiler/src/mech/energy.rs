@@ -4,6 +4,7 @@
 
 use super::Mechanics;
 use super::spatial::{self, V3};
+use crate::ids::{BodyId, NodeId};
 use crate::model::JointKind;
 use crate::sym::ExprId;
 
@@ -12,7 +13,7 @@ impl Mechanics<'_> {
     pub fn node_velocities(&mut self) -> Vec<(V3, V3)> {
         let n = self.tree.nodes.len();
         let mut out: Vec<(V3, V3)> = Vec::with_capacity(n);
-        for k in 0..n {
+        for k in NodeId::all(n) {
             let node = self.tree.nodes[k].clone();
             let (r_mat, r) = self.joint(k);
             let (_, rate, _) = self.joint_amount(k);
@@ -64,7 +65,7 @@ impl Mechanics<'_> {
     pub fn potential_energy(&mut self) -> ExprId {
         let gravity = self.model.gravity;
         let mut terms = Vec::new();
-        for b in 0..self.model.bodies.len() {
+        for b in BodyId::all(self.model.bodies.len()) {
             let body = &self.model.bodies[b];
             if body.mass == 0.0 {
                 continue;

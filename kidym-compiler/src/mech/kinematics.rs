@@ -3,6 +3,7 @@
 use super::Mechanics;
 use super::spatial::{self, Iso, M3, Q4, V3};
 use super::tree::Attachment;
+use crate::ids::BodyId;
 use crate::sym::{ExprId, VarId};
 use std::collections::HashMap;
 
@@ -31,7 +32,7 @@ impl Mechanics<'_> {
     }
 
     /// Pose of body `b`: `[x, y, z, qw, qx, qy, qz]`.
-    pub fn body_pose(&mut self, b: usize) -> [ExprId; 7] {
+    pub fn body_pose(&mut self, b: BodyId) -> [ExprId; 7] {
         let at = self.tree.bodies[b];
         let (_, p, q) = self.attachment_frame(at);
         let body = &self.model.bodies[b].name;
@@ -43,7 +44,7 @@ impl Mechanics<'_> {
     }
 
     /// Position of a point fixed in body `b` at `at` (body frame), in the absolute frame.
-    pub fn point_position(&mut self, b: usize, at: [f64; 3]) -> V3 {
+    pub fn point_position(&mut self, b: BodyId, at: [f64; 3]) -> V3 {
         let att = self.tree.bodies[b];
         let (r, p) = match att.node {
             Some(k) => {
@@ -78,7 +79,7 @@ impl Mechanics<'_> {
     /// Twists of every body frame in the absolute frame, `[vx, vy, vz, ωx, ωy, ωz]` each,
     /// and (if `accelerations`) their time derivatives instead.
     pub fn body_twists(&mut self, accelerations: bool) -> Vec<[ExprId; 6]> {
-        let poses: Vec<[ExprId; 7]> = (0..self.model.bodies.len())
+        let poses: Vec<[ExprId; 7]> = BodyId::all(self.model.bodies.len())
             .map(|b| self.body_pose(b))
             .collect();
         let seeds = self.time_seeds();
@@ -113,7 +114,7 @@ impl Mechanics<'_> {
 impl Mechanics<'_> {
     /// Geometric Jacobian of body `b`'s frame: six rows (linear velocity of the origin, then
     /// angular velocity, absolute frame), one column per coordinate.
-    pub fn tool_jacobian(&mut self, b: usize) -> [Vec<ExprId>; 6] {
+    pub fn tool_jacobian(&mut self, b: BodyId) -> [Vec<ExprId>; 6] {
         let at = self.tree.bodies[b];
         let (_, p, _) = self.attachment_frame(at);
         let dof = self.model.dof();

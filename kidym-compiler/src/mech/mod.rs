@@ -17,6 +17,7 @@ pub mod kinematics;
 pub mod spatial;
 pub mod tree;
 
+use crate::ids::NodeId;
 use crate::model::{JointKind, Model};
 use crate::sym::{ExprId, Graph, VarId};
 use spatial::{M3, Q4, V3};
@@ -66,7 +67,7 @@ impl<'m> Mechanics<'m> {
             joints: Vec::new(),
             world: Vec::new(),
         };
-        for k in 0..m.tree.nodes.len() {
+        for k in NodeId::all(m.tree.nodes.len()) {
             let j = m.joint_frame(k);
             m.joints.push(j);
         }
@@ -104,7 +105,7 @@ impl<'m> Mechanics<'m> {
     }
 
     /// The joint amount `scale · q` of node `k` and its first two time derivatives.
-    pub fn joint_amount(&mut self, k: usize) -> (ExprId, ExprId, ExprId) {
+    pub fn joint_amount(&mut self, k: NodeId) -> (ExprId, ExprId, ExprId) {
         let n = &self.tree.nodes[k];
         let (c, s) = (n.coordinate, n.scale);
         let a = self.g.scale(s, self.q[c]);
@@ -114,7 +115,7 @@ impl<'m> Mechanics<'m> {
     }
 
     /// Rotation node → parent node and node origin in the parent node frame.
-    fn joint_frame(&mut self, k: usize) -> (M3, V3) {
+    fn joint_frame(&mut self, k: NodeId) -> (M3, V3) {
         let (amount, _, _) = self.joint_amount(k);
         let n = self.tree.nodes[k].clone();
         let g = &mut self.g;
@@ -136,12 +137,12 @@ impl<'m> Mechanics<'m> {
     }
 
     /// Rotation and origin of node `k` relative to its parent node.
-    pub fn joint(&self, k: usize) -> (M3, V3) {
+    pub fn joint(&self, k: NodeId) -> (M3, V3) {
         self.joints[k]
     }
 
     /// Orientation (matrix and quaternion) and origin of node `k` in the absolute frame.
-    pub fn world_frame(&mut self, k: usize) -> (M3, V3, Q4) {
+    pub fn world_frame(&mut self, k: NodeId) -> (M3, V3, Q4) {
         if let Some(w) = self.world[k] {
             return w;
         }

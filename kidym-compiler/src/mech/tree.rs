@@ -8,15 +8,16 @@
 //! number of bodies or elementary transforms in the file.
 
 use super::spatial::{CM3, Iso};
+use crate::ids::{CoordinateId, NodeId};
 use crate::model::{JointKind, Model, StepKind};
 
 /// One joint and the composite rigid body that moves with it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Node {
     /// The coordinate of the joint.
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// The parent node (`None`: the absolute frame).
-    pub parent: Option<usize>,
+    pub parent: Option<NodeId>,
     /// Constant transform from the parent node's frame to the frame just before the joint
     /// (including the joint's constant offset).
     pub before: Iso,
@@ -33,14 +34,14 @@ pub struct Node {
     /// Composite inertia about the node origin, node frame, kg·m².
     pub inertia: CM3,
     /// Child nodes.
-    pub children: Vec<usize>,
+    pub children: Vec<NodeId>,
 }
 
 /// Where a body (or anything fixed in it) sits: a node frame and a constant offset.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Attachment {
     /// The node the body moves with (`None`: fixed to the absolute frame).
-    pub node: Option<usize>,
+    pub node: Option<NodeId>,
     /// Body frame relative to the node frame.
     pub offset: Iso,
 }
@@ -50,8 +51,9 @@ pub struct Attachment {
 pub struct JointTree {
     /// Nodes, parents before children.
     pub nodes: Vec<Node>,
-    /// The node of each coordinate.
-    pub node_of: Vec<usize>,
+    /// The node of each coordinate (`None` only for a coordinate without a joint, which
+    /// validation refuses).
+    pub node_of: Vec<Option<NodeId>>,
     /// The attachment of each body.
     pub bodies: Vec<Attachment>,
 }
@@ -60,7 +62,7 @@ impl JointTree {
     /// Builds the tree of a validated model.
     pub fn new(model: &Model) -> Self {
         let mut nodes: Vec<Node> = Vec::new();
-        let mut node_of = vec![usize::MAX; model.dof()];
+        let mut node_of = vec![None; model.dof()];
         let mut bodies: Vec<Attachment> = Vec::new();
         for body in &model.bodies {
             let mut at = match body.parent {
@@ -77,7 +79,7 @@ impl JointTree {
                 };
                 at.offset = at.offset.then(&constant(step.value.offset));
                 if let Some(c) = step.value.coordinate {
-                    let k = nodes.len();
+                    let k = NodeId::new(nodes.len());
                     nodes.push(Node {
                         coordinate: c,
                         parent: at.node,
@@ -96,7 +98,7 @@ impl JointTree {
                     if let Some(p) = at.node {
                         nodes[p].children.push(k);
                     }
-                    node_of[c] = k;
+                    node_of[c] = Some(k);
                     at = Attachment {
                         node: Some(k),
                         offset: Iso::IDENTITY,

@@ -23,6 +23,7 @@ mod validate_limits;
 mod validate_motion;
 mod validate_values;
 
+pub use crate::ids::{BodyId, CoordinateId, PointId};
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use expr::{Expr, ExprKind, Symbol};
 pub use validate::parse_model;
@@ -97,9 +98,9 @@ pub struct MotionStep {
 #[derive(Clone, Debug, PartialEq)]
 pub struct IkSpec {
     /// The tool body: its frame's pose is the input.
-    pub tool: usize,
+    pub tool: BodyId,
     /// Three points fixed in the tool (indices into `points`), for the three-point input.
-    pub points: Option<[usize; 3]>,
+    pub points: Option<[PointId; 3]>,
     /// Largest miss of the wrist axes that Newton refinement may repair, m.
     pub tolerance: f64,
     /// Largest disagreement of three given points with the rigid tool, m.
@@ -158,7 +159,7 @@ pub struct Coordinate {
     /// Its name.
     pub name: String,
     /// The body whose frame contains the coordinate's elementary transform.
-    pub body: usize,
+    pub body: BodyId,
     /// The index of that transform in the body's frame.
     pub step: usize,
     /// Revolute (a rotation) or prismatic (a shift).
@@ -184,7 +185,7 @@ pub struct Body {
     /// Its name.
     pub name: String,
     /// The parent body, or `None` for the absolute frame (`base`).
-    pub parent: Option<usize>,
+    pub parent: Option<BodyId>,
     /// The frame relative to the parent's, as elementary transforms applied left to right.
     pub frame: Vec<Step>,
     /// Mass, kg.
@@ -219,7 +220,7 @@ pub enum StepKind {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Affine {
     /// The coordinate, if the step is a joint.
-    pub coordinate: Option<usize>,
+    pub coordinate: Option<CoordinateId>,
     /// d(value)/dq (1 for `rz(q1)`, −1 for `rz(-q1)`).
     pub scale: f64,
     /// The value at q = 0.
@@ -251,7 +252,7 @@ pub struct Point {
     /// Its name.
     pub name: String,
     /// The body.
-    pub body: usize,
+    pub body: BodyId,
     /// Position in the body frame, m.
     pub at: [f64; 3],
 }
@@ -262,7 +263,7 @@ pub struct Drive {
     /// Its name.
     pub name: String,
     /// The coordinate it acts on.
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// Largest |value| (`[limits]`), if given.
     pub bound: Option<f64>,
 }
@@ -271,7 +272,7 @@ pub struct Drive {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spring {
     /// The coordinate.
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// Stiffness, N·m/rad or N/m.
     pub stiffness: f64,
     /// Rest value of the coordinate.
@@ -282,7 +283,7 @@ pub struct Spring {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Damper {
     /// The coordinate.
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// Coefficient, N·m·s/rad or N·s/m.
     pub coefficient: f64,
 }
@@ -292,7 +293,7 @@ pub struct Damper {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Friction {
     /// The coordinate.
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// Magnitude for q̇ > 0.
     pub positive: f64,
     /// Magnitude for q̇ < 0.
@@ -305,7 +306,7 @@ pub struct Friction {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rotor {
     /// The coordinate (of the drive the rotor belongs to).
-    pub coordinate: usize,
+    pub coordinate: CoordinateId,
     /// Rotor inertia Jm, kg·m².
     pub inertia: f64,
     /// Gear ratio G (motor angle per joint angle; its sign does not matter here).
@@ -336,7 +337,7 @@ pub struct Force {
     /// The element's name, if any.
     pub name: Option<String>,
     /// The body.
-    pub body: usize,
+    pub body: BodyId,
     /// Point of application in the body frame, m.
     pub at: [f64; 3],
     /// Force components, N.
@@ -349,13 +350,16 @@ pub struct Force {
 
 impl Model {
     /// The index of the body named `name`.
-    pub fn body_index(&self, name: &str) -> Option<usize> {
-        self.bodies.iter().position(|b| b.name == name)
+    pub fn body_index(&self, name: &str) -> Option<BodyId> {
+        self.bodies
+            .iter()
+            .position(|b| b.name == name)
+            .map(BodyId::new)
     }
 
     /// The index of the coordinate named `name`.
-    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
-        self.coordinates.iter().position(|c| c.name == name)
+    pub fn coordinate_index(&self, name: &str) -> Option<CoordinateId> {
+        (self.coordinates.iter().position(|c| c.name == name)).map(CoordinateId::new)
     }
 
     /// Degrees of freedom.

@@ -8,6 +8,7 @@ use super::source::{self, RawStep, STEP_HELP};
 use super::suggest::{closest, did_you_mean, listing, shown};
 use super::validate::{Ctx, Scope};
 use super::{Affine, Body, Coordinate, JointKind, Point, Step, StepKind};
+use crate::ids::{BodyId, CoordinateId};
 use crate::sym::Graph;
 use std::collections::HashMap;
 use toml::Spanned;
@@ -135,7 +136,9 @@ impl Ctx<'_> {
         let mut bodies = Vec::new();
         let mut spans = Vec::new();
         for &i in &order {
-            let parent = parent[i].flatten().and_then(|j| new_index.get(&j).copied());
+            let parent = (parent[i].flatten())
+                .and_then(|j| new_index.get(&j).copied())
+                .map(BodyId::new);
             let (body, body_spans) = self.body(raw[i].get_ref(), parent);
             bodies.push(body);
             spans.push(body_spans);
@@ -161,7 +164,7 @@ impl Ctx<'_> {
     }
 
     /// One body's own data (frame, mass, centre, inertia).
-    fn body(&mut self, b: &RawBody, parent: Option<usize>) -> (Body, BodySpans) {
+    fn body(&mut self, b: &RawBody, parent: Option<BodyId>) -> (Body, BodySpans) {
         let (frame, step_spans) = self.frame(&b.frame);
         let mass = b
             .mass
@@ -360,7 +363,7 @@ impl Ctx<'_> {
                 let d = g.diff(node, v);
                 match g.const_value(d) {
                     Some(k) if k != 0.0 && k.is_finite() => Some(Affine {
-                        coordinate: Some(*i),
+                        coordinate: Some(CoordinateId::new(*i)),
                         scale: k,
                         offset,
                     }),
@@ -410,8 +413,9 @@ impl Ctx<'_> {
         bodies: &[Body],
         spans: &[BodySpans],
     ) -> (Vec<Coordinate>, bool) {
-        let mut uses: Vec<Vec<(usize, usize)>> = vec![Vec::new(); self.coordinates.len()];
+        let mut uses: Vec<Vec<(BodyId, usize)>> = vec![Vec::new(); self.coordinates.len()];
         for (b, body) in bodies.iter().enumerate() {
+            let b = BodyId::new(b);
             for (s, step) in body.frame.iter().enumerate() {
                 if let Some(c) = step.value.coordinate {
                     uses[c].push((b, s));
@@ -424,7 +428,7 @@ impl Ctx<'_> {
             let name = self.coordinates[i].clone();
             let placeholder = Coordinate {
                 name: name.clone(),
-                body: 0,
+                body: BodyId::new(0),
                 step: 0,
                 kind: JointKind::Revolute,
                 range: None,
@@ -499,10 +503,10 @@ impl Ctx<'_> {
     }
 
     /// Resolves a body name, or reports it.
-    pub(crate) fn body_ref(&mut self, s: &Str, bodies: &[Body]) -> Option<usize> {
+    pub(crate) fn body_ref(&mut self, s: &Str, bodies: &[Body]) -> Option<BodyId> {
         let n = s.get_ref();
         match bodies.iter().position(|b| &b.name == n) {
-            Some(i) => Some(i),
+            Some(i) => Some(BodyId::new(i)),
             None if self.dropped_bodies.contains(n) => None,
             None => {
                 let known: Vec<&str> = bodies.iter().map(|b| b.name.as_str()).collect();

@@ -7,6 +7,7 @@ use super::suggest::{closest, closest_by_case_if_short, did_you_mean, listing, s
 use super::validate::Ctx;
 use super::{Configuration, Elbow, IkSpec, Model, Shoulder, StepKind, Wrist};
 use crate::geom::{Iso, cross, distance, norm, sub};
+use crate::ids::{BodyId, CoordinateId, PointId};
 
 /// The solvers `[ik] solver` may name.
 const SOLVERS: &[&str] = &["spherical-wrist"];
@@ -52,7 +53,7 @@ impl Ctx<'_> {
         }
         let tool = match &spec.tool {
             Some(t) => self.tool_ref(t, model),
-            None => model.bodies.len().checked_sub(1),
+            None => model.bodies.len().checked_sub(1).map(BodyId::new),
         };
         let tool_span = spec.tool.as_ref().map_or(ik.span(), |t| t.span());
         match tool {
@@ -142,9 +143,9 @@ impl Ctx<'_> {
     fn tool_points(
         &mut self,
         list: &toml::Spanned<Vec<Str>>,
-        tool: Option<usize>,
+        tool: Option<BodyId>,
         model: &Model,
-    ) -> Option<[usize; 3]> {
+    ) -> Option<[PointId; 3]> {
         let names = list.get_ref();
         if names.len() != 3 {
             self.error(
@@ -158,7 +159,7 @@ impl Ctx<'_> {
             }
             return None;
         }
-        let found: Vec<Option<usize>> = names.iter().map(|n| self.point_ref(n, model)).collect();
+        let found: Vec<Option<PointId>> = names.iter().map(|n| self.point_ref(n, model)).collect();
         let mut ok = found.iter().all(Option::is_some);
         if let Some(tool) = tool {
             for (n, &i) in names.iter().zip(&found) {
@@ -185,7 +186,7 @@ impl Ctx<'_> {
         if !ok {
             return None;
         }
-        let idx = [0, 1, 2].map(|k| found[k].unwrap_or_default());
+        let idx = [0, 1, 2].map(|k| found[k].unwrap_or(PointId::new(0)));
         self.triangle(model, idx, list.span())?;
         Some(idx)
     }
@@ -195,14 +196,14 @@ impl Ctx<'_> {
     fn tool_moves(
         &mut self,
         model: &Model,
-        tool: usize,
+        tool: BodyId,
         span: std::ops::Range<usize>,
         defaulted: bool,
     ) -> bool {
         let moving = moved_by(model, tool);
         let jointed = jointed(model);
-        let Some(c) =
-            (0..model.coordinates.len()).find(|c| jointed.contains(c) && !moving.contains(c))
+        let Some(c) = CoordinateId::all(model.coordinates.len())
+            .find(|c| jointed.contains(c) && !moving.contains(c))
         else {
             return true;
         };
@@ -236,9 +237,9 @@ impl Ctx<'_> {
     }
 
     /// The body `[ik] tool` names, or reported.
-    fn tool_ref(&mut self, t: &Str, model: &Model) -> Option<usize> {
+    fn tool_ref(&mut self, t: &Str, model: &Model) -> Option<BodyId> {
         let name = t.get_ref();
-        if let Some(i) = model.bodies.iter().position(|b| &b.name == name) {
+        if let Some(i) = model.body_index(name) {
             return Some(i);
         }
         if self.dropped_bodies.contains(name) {
@@ -271,7 +272,7 @@ impl Ctx<'_> {
     fn triangle(
         &mut self,
         model: &Model,
-        idx: [usize; 3],
+        idx: [PointId; 3],
         span: std::ops::Range<usize>,
     ) -> Option<()> {
         // They move together, so their shape is that at the zero pose.
@@ -317,9 +318,9 @@ impl Ctx<'_> {
         Some(())
     }
 
-    fn point_ref(&mut self, n: &Str, model: &Model) -> Option<usize> {
+    fn point_ref(&mut self, n: &Str, model: &Model) -> Option<PointId> {
         match model.points.iter().position(|p| &p.name == n.get_ref()) {
-            Some(i) => Some(i),
+            Some(i) => Some(PointId::new(i)),
             None => {
                 let known: Vec<&str> = model.points.iter().map(|p| p.name.as_str()).collect();
                 let name = n.get_ref();
@@ -493,7 +494,7 @@ impl Ctx<'_> {
 }
 
 /// The coordinates that have a joint (the others are reported elsewhere).
-fn jointed(model: &Model) -> Vec<usize> {
+fn jointed(model: &Model) -> Vec<CoordinateId> {
     model
         .bodies
         .iter()
@@ -505,7 +506,7 @@ fn jointed(model: &Model) -> Vec<usize> {
 /// The bodies that every joint moves: those whose pose can be the IK's input.
 fn tool_candidates(model: &Model) -> Vec<&str> {
     let jointed = jointed(model);
-    (0..model.bodies.len())
+    BodyId::all(model.bodies.len())
         .filter(|&b| {
             let m = moved_by(model, b);
             jointed.iter().all(|c| m.contains(c))
@@ -515,10 +516,10 @@ fn tool_candidates(model: &Model) -> Vec<&str> {
 }
 
 /// The bodies from `b` up to the root, `b` first (cut short should the parents loop).
-fn ancestors(model: &Model, b: usize) -> Vec<usize> {
+fn ancestors(model: &Model, b: BodyId) -> Vec<BodyId> {
     let mut out = vec![b];
     let mut at = b;
-    while let Some(p) = model.bodies.get(at).and_then(|x| x.parent) {
+    while let Some(p) = model.bodies.get(at.index()).and_then(|x| x.parent) {
         if out.len() > model.bodies.len() || out.contains(&p) {
             break;
         }
@@ -529,7 +530,7 @@ fn ancestors(model: &Model, b: usize) -> Vec<usize> {
 }
 
 /// The coordinates whose joints lie between the absolute frame and body `b`.
-fn moved_by(model: &Model, b: usize) -> Vec<usize> {
+fn moved_by(model: &Model, b: BodyId) -> Vec<CoordinateId> {
     ancestors(model, b)
         .iter()
         .flat_map(|&a| model.bodies[a].frame.iter())
@@ -538,10 +539,10 @@ fn moved_by(model: &Model, b: usize) -> Vec<usize> {
 }
 
 /// Whether bodies `a` and `b` are attached to each other without a joint between them.
-fn rigidly_attached(model: &Model, a: usize, b: usize) -> bool {
+fn rigidly_attached(model: &Model, a: BodyId, b: BodyId) -> bool {
     let (up_a, up_b) = (ancestors(model, a), ancestors(model, b));
     let common = up_a.iter().find(|x| up_b.contains(x)).copied();
-    let below = |up: &[usize]| -> Vec<usize> {
+    let below = |up: &[BodyId]| -> Vec<BodyId> {
         up.iter()
             .copied()
             .take_while(|x| Some(*x) != common)
@@ -556,7 +557,7 @@ fn rigidly_attached(model: &Model, a: usize, b: usize) -> bool {
 }
 
 /// The absolute position of the point `at` of body `b` at the zero pose.
-fn absolute_at_zero(model: &Model, b: usize, at: [f64; 3]) -> [f64; 3] {
+fn absolute_at_zero(model: &Model, b: BodyId, at: [f64; 3]) -> [f64; 3] {
     let mut f = Iso::IDENTITY;
     for &x in ancestors(model, b).iter().rev() {
         for s in &model.bodies[x].frame {

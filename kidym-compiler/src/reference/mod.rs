@@ -7,6 +7,7 @@
 //! w_b`, O(n²)), rather than by a recursion over joint frames; rotor, spring, damper and
 //! friction terms are written again from their definitions.
 
+use crate::ids::{BodyId, CoordinateId};
 use crate::model::{ForceFrame, Model, StepKind};
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
@@ -38,7 +39,7 @@ struct JointAt {
 }
 
 /// A given force at one state: body, point of application, force, moment (absolute frame).
-type GivenForce = (usize, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+type GivenForce = (BodyId, Vector3<f64>, Vector3<f64>, Vector3<f64>);
 
 /// The reference mechanics of a model.
 pub struct Reference<'m> {
@@ -53,7 +54,7 @@ impl<'m> Reference<'m> {
         let n = model.bodies.len();
         let mut descends = vec![vec![false; n]; n];
         for c in 0..n {
-            let mut k = Some(c);
+            let mut k = Some(BodyId::new(c));
             while let Some(b) = k {
                 let row: &mut Vec<bool> = &mut descends[b];
                 row[c] = true;
@@ -164,7 +165,7 @@ impl<'m> Reference<'m> {
     pub fn inverse_dynamics(&self, t: f64, q: &[f64], qd: &[f64], qdd: &[f64]) -> Vec<f64> {
         let mut tau = self.rigid_body(t, q, qd, qdd, true);
         for (i, v) in tau.iter_mut().enumerate() {
-            *v += self.element_drive(i, q[i], qd[i], qdd[i]);
+            *v += self.element_drive(CoordinateId::new(i), q[i], qd[i], qdd[i]);
         }
         tau
     }
@@ -226,7 +227,7 @@ impl<'m> Reference<'m> {
     }
 
     /// What the elements of coordinate `i` add to its drive.
-    fn element_drive(&self, i: usize, q: f64, qd: f64, qdd: f64) -> f64 {
+    fn element_drive(&self, i: CoordinateId, q: f64, qd: f64, qdd: f64) -> f64 {
         let m = self.model;
         let coulomb = |v: f64, pos: f64, neg: f64| {
             if v > 0.0 {

@@ -140,7 +140,7 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
     let mut out = String::from("x,y,z,qw,qx,qy,qz\n");
     for (r, q) in s.rows.iter().enumerate() {
         let all = interp.call("body_poses", &[q]).unwrap_or_default();
-        let pose = &all[7 * b..7 * b + 7];
+        let pose = &all[7 * b.index()..7 * b.index() + 7];
         finite(pose, r + 2)?;
         out.push_str(
             &pose

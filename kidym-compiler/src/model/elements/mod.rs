@@ -13,6 +13,7 @@ use super::schema::{Num, RawElement, RawFile, Str};
 use super::suggest::{did_you_mean, listing, shown};
 use super::validate::Ctx;
 use super::{Drive, Model};
+use crate::ids::CoordinateId;
 use toml::Spanned;
 
 /// A byte range of the file.
@@ -256,7 +257,7 @@ impl Ctx<'_> {
         kind: &str,
         head: &std::ops::Range<usize>,
         model: &Model,
-    ) -> Option<usize> {
+    ) -> Option<CoordinateId> {
         let s = self.required(v, "coordinate", kind, head)?;
         match model.coordinate_index(s.get_ref()) {
             Some(i) => Some(i),

@@ -1,6 +1,7 @@
 //! Rotors: a drive's motor inertia through a gear, with motor-side friction.
 
 use super::Span;
+use crate::ids::CoordinateId;
 use crate::model::diagnostic::Diagnostic;
 use crate::model::schema::RawElement;
 use crate::model::schema::{Num, RawCoulomb};
@@ -103,7 +104,7 @@ impl Ctx<'_> {
         };
         if ok {
             model.rotors.push(Rotor {
-                coordinate: c,
+                coordinate: CoordinateId::new(c),
                 inertia,
                 ratio,
                 viscous,
