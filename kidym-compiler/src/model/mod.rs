@@ -8,6 +8,7 @@
 //!
 //! The format is documented key by key in `docs/model-format.md`.
 
+pub mod defaults;
 pub mod diagnostic;
 mod elements;
 pub mod expr;

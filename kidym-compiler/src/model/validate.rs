@@ -212,7 +212,7 @@ impl<'a> Ctx<'a> {
         self.parameters(raw);
         let gravity = match &m.gravity {
             Some(g) => self.vector(g, "gravity").unwrap_or([0.0; 3]),
-            None => [0.0, 0.0, -9.81],
+            None => super::defaults::GRAVITY,
         };
         let (bodies, spans) = self.bodies(&raw.bodies);
         let (coordinates, joints_found) = self.coordinate_joints(&bodies, &spans);

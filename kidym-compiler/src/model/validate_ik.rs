@@ -1,5 +1,6 @@
 //! Validation of `[ik]` and `[configurations]`.
 
+use super::defaults;
 use super::diagnostic::Diagnostic;
 use super::names::NameKind;
 use super::schema::{RawConfiguration, RawFile, Str};
@@ -68,22 +69,22 @@ impl Ctx<'_> {
                 points
             }
         };
-        let tolerance = self.ik_tolerance(&spec.tolerance, "tolerance", 1e-9, "the largest miss of the wrist axes (m) that Newton refinement repairs: zero or positive (default 1e-9)");
-        let point_tolerance = self.ik_tolerance(&spec.point_tolerance, "point_tolerance", 1e-6, "the largest disagreement (m) of the three given points with the rigid tool: zero or positive (default 1e-6)");
+        let tolerance = self.ik_tolerance(&spec.tolerance, "tolerance", defaults::IK_TOLERANCE, &format!("the largest miss of the wrist axes (m) that Newton refinement repairs: zero or positive (default {:e})", defaults::IK_TOLERANCE));
+        let point_tolerance = self.ik_tolerance(&spec.point_tolerance, "point_tolerance", defaults::POINT_TOLERANCE, &format!("the largest disagreement (m) of the three given points with the rigid tool: zero or positive (default {:e})", defaults::POINT_TOLERANCE));
         let max_iterations = match &spec.max_iterations {
-            Some(m) if *m.get_ref() < 1 || *m.get_ref() > 1000 => {
+            Some(m) if *m.get_ref() < 1 || *m.get_ref() > defaults::MAX_ITERATIONS_LIMIT as i64 => {
                 self.error(
                     Diagnostic::new(
                         format!("[ik] max_iterations = {} is out of range", m.get_ref()),
                         m.span(),
                     )
-                    .label("not in 1..=1000")
-                    .help("Newton refinement converges in a few iterations; give 1 to 1000 (default 30)"),
+                    .label(format!("not in 1..={}", defaults::MAX_ITERATIONS_LIMIT))
+                    .help(format!("Newton refinement converges in a few iterations; give 1 to {} (default {})", defaults::MAX_ITERATIONS_LIMIT, defaults::MAX_ITERATIONS)),
                 );
                 None
             }
             Some(m) => Some(*m.get_ref() as usize),
-            None => Some(30),
+            None => Some(defaults::MAX_ITERATIONS),
         };
         let configurations = self.configurations(raw);
         let (
