@@ -1,7 +1,9 @@
-//! Size of the generated dynamics: the operation count grows linearly with the number of
-//! bodies (shown on generated serial chains of 6, 12, 24 and 48 revolute bodies), and the
-//! PUMA 560's rigid-body inverse dynamics stays within 600 arithmetic operations.
+//! Size of the generated code: the exact operation counts of every generated function of
+//! both shipped models (an insta snapshot, so any change shows in review), the figures the
+//! README quotes, and the linear growth of the dynamics with the number of bodies (shown on
+//! generated serial chains of 6, 12, 24 and 48 revolute bodies).
 
+use kidym::compiler::sym::{Func, Op};
 use std::fmt::Write as _;
 
 /// Joint axes of an industrial arm (the welder's z, y, y, x, y, x), cycled along the chain.
@@ -85,6 +87,10 @@ fn operation_count_grows_linearly_with_the_bodies() {
         );
     }
     eprintln!("{table}");
+    // The README's table ("Performance"): rigid_body_dynamics of the chains, exactly.
+    let rigid: Vec<usize> = ops.iter().map(|&(rb, _)| rb).collect();
+    assert_eq!(rigid, [699, 1599, 3405, 7017], "{table}");
+    insta::assert_snapshot!("serial_chains", table);
     for (what, pick) in [("rigid_body_dynamics", 0), ("inverse_dynamics", 1)] {
         let o: Vec<f64> = ops
             .iter()
@@ -104,6 +110,93 @@ fn operation_count_grows_linearly_with_the_bodies() {
         );
         eprintln!("{what}: {inc1:.1} operations per added body (12→24), {inc2:.1} (24→48)");
     }
+}
+
+/// One line per generated function: every counter of its `OpCount`, and its `abs` and
+/// `sign` calls apart (the README names them; `OpCount` sums them into `other`).
+fn count_table(file: &str) -> String {
+    let c = kidym::compiler::compile_file(std::path::Path::new(file))
+        .unwrap_or_else(|d| panic!("{}", d.render()));
+    let mut out = String::from(
+        "function                 arith   add   mul   div   neg  sqrt  trig  atrig other   abs  sign select\n",
+    );
+    for f in &c.functions {
+        let o = f.op_count();
+        let calls = |g: Func| {
+            f.program
+                .instrs
+                .iter()
+                .filter(|i| i.op == Op::Call(g))
+                .count()
+        };
+        let _ = writeln!(
+            out,
+            "{:<24} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>6} {:>5} {:>5} {:>5} {:>6}",
+            f.name,
+            o.arithmetic(),
+            o.add,
+            o.mul,
+            o.div,
+            o.neg,
+            o.sqrt,
+            o.trig,
+            o.inverse_trig,
+            o.other,
+            calls(Func::Abs),
+            calls(Func::Sign),
+            o.select
+        );
+    }
+    out
+}
+
+#[test]
+fn puma560_operation_counts() {
+    insta::assert_snapshot!(count_table("models/puma560.toml"));
+}
+
+#[test]
+fn welder_operation_counts() {
+    insta::assert_snapshot!(count_table("models/welder.toml"));
+}
+
+/// The README's table of the PUMA 560's counts (README.md, "Performance").
+#[test]
+fn puma560_counts_the_readme_quotes() {
+    let c = kidym::compiler::compile_file(std::path::Path::new("models/puma560.toml")).unwrap();
+    let op = |f: &str| c.function(f).unwrap().op_count();
+    let rb = op("rigid_body_dynamics");
+    assert_eq!(
+        (rb.arithmetic(), rb.add, rb.mul, rb.trig),
+        (434, 188, 246, 5)
+    );
+    let id = op("inverse_dynamics");
+    assert_eq!((id.arithmetic(), id.trig, id.other), (488, 5, 6));
+    let fk = op("forward_kinematics");
+    assert_eq!((fk.arithmetic(), fk.trig), (148, 9));
+    let all = c.function("ik_all").unwrap();
+    let o = all.op_count();
+    assert_eq!(
+        (o.arithmetic(), o.add, o.mul, o.div, o.neg),
+        (465, 173, 265, 11, 16)
+    );
+    let calls = |g: Func| {
+        all.program
+            .instrs
+            .iter()
+            .filter(|i| i.op == Op::Call(g))
+            .count()
+    };
+    let atan2 = all
+        .program
+        .instrs
+        .iter()
+        .filter(|i| i.op == Op::Atan2)
+        .count();
+    assert_eq!(
+        (atan2, o.sqrt, calls(Func::Abs), calls(Func::Sign), o.select),
+        (20, 20, 19, 4, 42)
+    );
 }
 
 #[test]
