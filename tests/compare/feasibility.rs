@@ -414,3 +414,80 @@ fn sums_that_overflow_make_the_configuration_infeasible_not_infinite() {
     };
     assert!(!table.split_whitespace().any(bad), "{table}");
 }
+
+/// The README's experiment ("The paper's experiment", docs/run.md): on the welder's spiral
+/// exactly these six configurations are feasible. The two over-the-back ones with the elbow
+/// up (`back_upper` and its wrist flip) swing q2 down past −180° near the end, at the same
+/// sample (t = 3.744 s of 4 s), by 2.96e-4 rad; every other one stays in all its ranges, in
+/// reach and off the singularities. The paper's criterion then picks `back_lower_flip`, and
+/// energy drawn picks `upper`.
+#[test]
+fn the_spiral_s_feasible_set_is_exactly_the_readme_s() {
+    let spiral = welder::motion("spiral").expect("the welder's spiral");
+    let c = compare(&welder::Model, &spiral, &Options::default());
+    let table = report::table(&c);
+    let feasible: Vec<&str> = c
+        .configurations
+        .iter()
+        .filter(|k| k.feasible())
+        .map(|k| k.name.as_str())
+        .collect();
+    assert_eq!(
+        feasible,
+        [
+            "upper",
+            "lower",
+            "upper_flip",
+            "lower_flip",
+            "back_lower",
+            "back_lower_flip"
+        ],
+        "{table}"
+    );
+    for name in ["back_upper", "back_upper_flip"] {
+        let k = &c.configurations[position(&c, name)];
+        let why = k.infeasible.as_ref().unwrap();
+        assert_eq!(report::Sig(why.time).to_string(), "3.744", "{name}");
+        assert_eq!(why.time, c.time(936), "{name}: sample 936 of 1001");
+        match &why.reason {
+            Reason::Range {
+                coordinate,
+                value,
+                range,
+            } => {
+                assert_eq!(coordinate, "q2", "{name}");
+                let pi = std::f64::consts::PI;
+                assert!((range.0 + pi).abs() < 1e-15 && (range.1 - pi).abs() < 1e-15);
+                let by = range.0 - value;
+                assert!((by - 2.95972e-4).abs() < 5e-10, "{name}: by {by:e}");
+            }
+            r => panic!("{name}: {r:?}"),
+        }
+    }
+    let chosen = position(&c, "back_lower_flip");
+    assert_eq!(c.selection, Selection::Chosen(chosen), "{table}");
+    let w = |name: &str| {
+        c.configurations[position(&c, name)]
+            .measures
+            .as_ref()
+            .unwrap()
+            .total_work
+    };
+    // lower beats upper by the paper's criterion (README: 1.34158 J vs −35.5271 J)
+    assert!(w("lower").abs() < w("upper").abs());
+    assert_eq!(report::Sig(w("back_lower_flip")).to_string(), "-0.627584");
+    let by_energy = compare(
+        &welder::Model,
+        &spiral,
+        &Options {
+            criterion: Criterion::EnergyDrawn,
+            ..Options::default()
+        },
+    );
+    assert_eq!(
+        by_energy.selection,
+        Selection::Chosen(position(&c, "upper")),
+        "{}",
+        report::table(&by_energy)
+    );
+}
