@@ -13,7 +13,13 @@ use kidym::compiler::eval::Interpreted;
 use std::path::Path;
 
 const STATES: usize = 2000;
-const TOL: f64 = 1e-9;
+/// Largest |difference| of the drive values, N·m (README: 4.3e-14 measured, on torques
+/// up to 53 N·m).
+const TOL: f64 = 6e-14;
+/// Largest |difference| of the gravity load, N·m (2.8e-14 measured).
+const GRAVITY_TOL: f64 = 5e-14;
+/// Largest |difference| of the tool's position (m) and rotation matrix (1.6e-15 measured).
+const FK_TOL: f64 = 3e-15;
 
 fn dynibo_robot() -> dynibo::Robot {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/puma560.urdf");
@@ -102,7 +108,7 @@ fn dynibo_gravity_equals_ours() {
             .unwrap();
         let d = max_abs_diff(&mine, &g);
         assert!(
-            d <= TOL,
+            d <= GRAVITY_TOL,
             "state {k}: gravity differs by {d:e}\n  kidym  {mine:?}\n  dynibo {g:?}"
         );
         worst = worst.max(d);
@@ -124,11 +130,14 @@ fn dynibo_forward_kinematics_equals_ours() {
         let r = pose.rotation();
         for i in 0..3 {
             let d = (pose.position[i] - frame.translation.vector[i]).abs();
-            assert!(d < 1e-12, "state {k}: position {i} differs by {d:e}");
+            assert!(d < FK_TOL, "state {k}: position {i} differs by {d:e}");
             worst = worst.max(d);
             for j in 0..3 {
                 let d = (r[i][j] - rot[(i, j)]).abs();
-                assert!(d < 1e-12, "state {k}: rotation ({i}, {j}) differs by {d:e}");
+                assert!(
+                    d < FK_TOL,
+                    "state {k}: rotation ({i}, {j}) differs by {d:e}"
+                );
                 worst = worst.max(d);
             }
         }

@@ -1,7 +1,7 @@
 //! An outside implementation agrees with ours: on random reachable PUMA 560 poses, the
 //! solutions of the `rs-opw-kinematics` crate (OPW parameters for RTB's `Puma560()`, from
 //! `benches/ik_peers_notes.md`) and the 8 configurations of the generated `ik_all` are the
-//! same set of joint vectors, modulo 2π, to 1e-9 rad.
+//! same set of joint vectors, modulo 2π, to 5e-12 rad (3.2e-12 measured).
 
 mod common;
 
@@ -34,11 +34,14 @@ fn pose_error(a: &kidym::runtime::Pose<f64>, b: &kidym::runtime::Pose<f64>) -> f
 /// about e / |sin q5| in opposite directions), so both sides' answers drift apart there
 /// although both meet the pose to ~1e-13: with this seed, pose 5792 of 50 000 has
 /// q5 = 9.2e-5 and the two q4 differ by 4.2e-9 (FK errors: ours 3.8e-13, theirs 2.4e-13).
-/// The first 5000 poses agree to 4.8e-11.
+/// The first 5000 poses agree to 3.2e-12.
 #[test]
 fn rs_opw_kinematics_finds_the_same_solutions() {
     const POSES: usize = 5000;
-    const TOLERANCE: f64 = 1e-9;
+    // README: the two sides' solutions match to 3.2e-12 rad; theirs meet our forward
+    // kinematics to 2.8e-13
+    const TOLERANCE: f64 = 5e-12;
+    const FK_TOLERANCE: f64 = 5e-13;
     let opw = opw_puma::solver();
     let mut rng = Rng::new(0x0B_0560);
     let (mut worst_match, mut worst_fk) = (0.0f64, 0.0f64);
@@ -66,7 +69,10 @@ fn rs_opw_kinematics_finds_the_same_solutions() {
             // Independently of the crate's check: it is a solution by our forward kinematics.
             let e = pose_error(&puma560::forward_kinematics(t), &pose);
             worst_fk = worst_fk.max(e);
-            assert!(e < TOLERANCE, "pose {n} (q = {q:?}): {t:?} is off by {e:e}");
+            assert!(
+                e < FK_TOLERANCE,
+                "pose {n} (q = {q:?}): {t:?} is off by {e:e}"
+            );
         }
         for (name, a, b) in [("ours", &ours, &theirs), ("theirs", &theirs, &ours)] {
             for s in a {
@@ -87,7 +93,10 @@ fn rs_opw_kinematics_finds_the_same_solutions() {
             .iter()
             .map(|s| distance(s, &q))
             .fold(f64::INFINITY, f64::min);
-        assert!(d < 1e-8, "pose {n}: q = {q:?} is {d:e} from every solution");
+        assert!(
+            d < TOLERANCE,
+            "pose {n}: q = {q:?} is {d:e} from every solution"
+        );
     }
     eprintln!(
         "{POSES} poses, {opw_solutions} rs-opw-kinematics solutions; worst match {worst_match:e} \

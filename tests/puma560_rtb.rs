@@ -87,6 +87,13 @@ impl Table {
 
 const Q: [&str; 6] = ["q1", "q2", "q3", "q4", "q5", "q6"];
 
+/// Largest |difference| to RTB's drive values, N·m (README: 1.8e-14 measured).
+const TORQUE_TOLERANCE: f64 = 3e-14;
+/// Largest |difference| to RTB's positions, m (2.2e-16 measured: one ulp near 1 m).
+const POSITION_TOLERANCE: f64 = 5e-16;
+/// Largest |difference| to RTB's rotation matrices and quaternions (1.7e-15 measured).
+const ROTATION_TOLERANCE: f64 = 3e-15;
+
 /// Largest |a − b| over the arrays, asserting it is at most `tol`.
 fn check_close(what: &str, row: usize, actual: &[f64], expected: &[f64], tol: f64) -> f64 {
     let diff = actual
@@ -117,14 +124,20 @@ fn rne_csv_inverse_and_rigid_body_dynamics() {
             ],
         );
         let ours = puma560::inverse_dynamics(0.0, &q, &qd, &qdd);
-        worst_tau = worst_tau.max(check_close("inverse_dynamics", row, &ours, &tau, 1e-9));
+        worst_tau = worst_tau.max(check_close(
+            "inverse_dynamics",
+            row,
+            &ours,
+            &tau,
+            TORQUE_TOLERANCE,
+        ));
         let ours = puma560::rigid_body_dynamics(&q, &qd, &qdd);
         worst_nf = worst_nf.max(check_close(
             "rigid_body_dynamics",
             row,
             &ours,
             &tau_nf,
-            1e-9,
+            TORQUE_TOLERANCE,
         ));
     }
     eprintln!(
@@ -143,7 +156,13 @@ fn gravload_csv() {
         let q = t.get(row, Q);
         let g = t.get(row, ["g1", "g2", "g3", "g4", "g5", "g6"]);
         let ours = puma560::rigid_body_dynamics(&q, &[0.0; 6], &[0.0; 6]);
-        worst = worst.max(check_close("gravity load", row, &ours, &g, 1e-9));
+        worst = worst.max(check_close(
+            "gravity load",
+            row,
+            &ours,
+            &g,
+            TORQUE_TOLERANCE,
+        ));
     }
     eprintln!(
         "puma560_rtb_gravload.csv, {} rows: max |diff| {worst:.3e} N·m",
@@ -166,9 +185,15 @@ fn fkine_csv() {
             ],
         );
         let pose = puma560::forward_kinematics(&q);
-        worst_p = worst_p.max(check_close("position", row, &pose.position, &p, 1e-12));
+        worst_p = worst_p.max(check_close(
+            "position",
+            row,
+            &pose.position,
+            &p,
+            POSITION_TOLERANCE,
+        ));
         let ours: Vec<f64> = pose.rotation().iter().flatten().copied().collect();
-        worst_r = worst_r.max(check_close("rotation", row, &ours, &r, 1e-12));
+        worst_r = worst_r.max(check_close("rotation", row, &ours, &r, ROTATION_TOLERANCE));
         // The quaternion too, up to its sign (RTB's has qw ≥ 0).
         let quat = t.get(row, ["qw", "qx", "qy", "qz"]);
         let sign = if pose.orientation[0] * quat[0] < 0.0 {
@@ -177,7 +202,13 @@ fn fkine_csv() {
             1.0
         };
         let ours = pose.orientation.map(|x| sign * x);
-        worst_r = worst_r.max(check_close("quaternion", row, &ours, &quat, 1e-12));
+        worst_r = worst_r.max(check_close(
+            "quaternion",
+            row,
+            &ours,
+            &quat,
+            ROTATION_TOLERANCE,
+        ));
     }
     eprintln!(
         "puma560_rtb_fkine.csv, {} rows: max |diff| position {worst_p:.3e} m, rotation {worst_r:.3e}",

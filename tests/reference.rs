@@ -9,8 +9,51 @@ use kidym::compiler::eval::Interpreted;
 use kidym::compiler::reference::Reference;
 use kidym::runtime::{Model as _, Pose};
 
-/// Compares inverse dynamics, energies, powers, poses and twists at `n` random states.
-fn agree(name: &str, text: &str, n: usize, seed: u64) {
+/// The largest relative differences found, by what is compared.
+#[derive(Debug, Default, Clone, Copy)]
+struct Worst {
+    inverse_dynamics: f64,
+    rigid_body_dynamics: f64,
+    energies_and_powers: f64,
+    quaternion_norm: f64,
+    positions: f64,
+    rotations: f64,
+    twists: f64,
+    accelerations: f64,
+}
+
+impl Worst {
+    fn max(self, o: Worst) -> Worst {
+        Worst {
+            inverse_dynamics: self.inverse_dynamics.max(o.inverse_dynamics),
+            rigid_body_dynamics: self.rigid_body_dynamics.max(o.rigid_body_dynamics),
+            energies_and_powers: self.energies_and_powers.max(o.energies_and_powers),
+            quaternion_norm: self.quaternion_norm.max(o.quaternion_norm),
+            positions: self.positions.max(o.positions),
+            rotations: self.rotations.max(o.rotations),
+            twists: self.twists.max(o.twists),
+            accelerations: self.accelerations.max(o.accelerations),
+        }
+    }
+}
+
+/// The tolerances, relative (see [`common::rel_err`]): about 1.5 times the worst measured
+/// on these seeds (README: 4.0e-15 for the dynamics of the random trees, 2.7e-15 on the
+/// shipped models; 1.9e-14 for an energy of a random tree).
+const TOLERANCE: Worst = Worst {
+    inverse_dynamics: 6e-15,
+    rigid_body_dynamics: 6e-15,
+    energies_and_powers: 3e-14,
+    quaternion_norm: 2e-15,
+    positions: 1.5e-15,
+    rotations: 2e-15,
+    twists: 1.6e-15,
+    accelerations: 3e-15,
+};
+
+/// Compares inverse dynamics, energies, powers, poses and twists at `n` random states;
+/// returns the largest differences (the README quotes the dynamics').
+fn agree(name: &str, text: &str, n: usize, seed: u64) -> Worst {
     let compiled =
         kidym::compiler::compile(name, text).unwrap_or_else(|d| panic!("{}", d.render()));
     let model = compiled.model.clone();
@@ -18,7 +61,7 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
     let interp = Interpreted::new(compiled);
     let dof = model.dof();
     let mut rng = Rng::new(seed);
-    let mut worst = 0.0_f64;
+    let mut w = Worst::default();
     for _ in 0..n {
         let (t, q, qd, qdd) = random_state(&mut rng, dof);
         let mut tau = vec![0.0; dof];
@@ -26,15 +69,19 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
         let want = reference.inverse_dynamics(t, &q, &qd, &qdd);
         let e = rel_err(&tau, &want);
         assert!(
-            e < 1e-10,
+            e < TOLERANCE.inverse_dynamics,
             "{name}: inverse dynamics differ by {e:e}\n  ours {tau:?}\n  reference {want:?}\n  at q={q:?} qd={qd:?} qdd={qdd:?} t={t}"
         );
-        worst = worst.max(e);
+        w.inverse_dynamics = w.inverse_dynamics.max(e);
         let rb = interp
             .call("rigid_body_dynamics", &[&q, &qd, &qdd])
             .unwrap();
         let e = rel_err(&rb, &reference.rigid_body_dynamics(&q, &qd, &qdd));
-        assert!(e < 1e-10, "{name}: rigid-body dynamics differ by {e:e}");
+        assert!(
+            e < TOLERANCE.rigid_body_dynamics,
+            "{name}: rigid-body dynamics differ by {e:e}"
+        );
+        w.rigid_body_dynamics = w.rigid_body_dynamics.max(e);
         let pairs = [
             (
                 "kinetic energy",
@@ -59,7 +106,11 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
         ];
         for (what, a, b) in pairs {
             let e = (a - b).abs() / (1.0 + b.abs());
-            assert!(e < 1e-10, "{name}: {what} differs: {a} vs {b}");
+            assert!(
+                e < TOLERANCE.energies_and_powers,
+                "{name}: {what} differs: {a} vs {b}"
+            );
+            w.energies_and_powers = w.energies_and_powers.max(e);
         }
         let poses = interp.call("body_poses", &[&q]).unwrap();
         let twists = interp.call("body_twists", &[&q, &qd]).unwrap();
@@ -69,51 +120,60 @@ fn agree(name: &str, text: &str, n: usize, seed: u64) {
             let p = Pose::from_array(<[f64; 7]>::try_from(&poses[7 * b..7 * b + 7]).unwrap());
             let r = p.rotation();
             let norm: f64 = p.orientation.iter().map(|x| x * x).sum();
+            w.quaternion_norm = w.quaternion_norm.max((norm - 1.0).abs());
+            w.positions = w.positions.max(rel_err(&p.position, m.position.as_slice()));
             assert!(
-                (norm - 1.0).abs() < 1e-12,
+                (norm - 1.0).abs() < TOLERANCE.quaternion_norm,
                 "{name}: quaternion of body {b} not unit: {norm}"
             );
             let position = m.position.as_slice();
             assert!(
-                rel_err(&p.position, position) < 1e-12,
+                rel_err(&p.position, position) < TOLERANCE.positions,
                 "{name}: position of body {b}"
             );
             let rotation: Vec<f64> = (0..9).map(|k| m.rotation[(k / 3, k % 3)]).collect();
+            w.rotations = w.rotations.max(rel_err(r.as_flattened(), &rotation));
             assert!(
-                rel_err(r.as_flattened(), &rotation) < 1e-12,
+                rel_err(r.as_flattened(), &rotation) < TOLERANCE.rotations,
                 "{name}: rotation of body {b}"
             );
             let tw = &twists[6 * b..6 * b + 6];
             let want = [m.velocity.as_slice(), m.omega.as_slice()].concat();
+            w.twists = w.twists.max(rel_err(tw, &want));
             assert!(
-                rel_err(tw, &want) < 1e-11,
+                rel_err(tw, &want) < TOLERANCE.twists,
                 "{name}: twist of body {b}: {tw:?} vs {want:?}"
             );
             let ac = &accels[6 * b..6 * b + 6];
             let want = [m.acceleration.as_slice(), m.alpha.as_slice()].concat();
+            w.accelerations = w.accelerations.max(rel_err(ac, &want));
             assert!(
-                rel_err(ac, &want) < 1e-10,
+                rel_err(ac, &want) < TOLERANCE.accelerations,
                 "{name}: acceleration of body {b}: {ac:?} vs {want:?}"
             );
         }
     }
-    eprintln!("{name}: worst relative difference of inverse dynamics over {n} states: {worst:.2e}");
+    w
 }
 
 #[test]
 fn shipped_models_agree_with_the_reference() {
+    let mut w = Worst::default();
     for file in ["models/puma560.toml", "models/welder.toml"] {
         let text = std::fs::read_to_string(file).unwrap();
-        agree(file, &text, 2000, 7);
+        w = w.max(agree(file, &text, 2000, 7));
     }
+    eprintln!("shipped models, worst relative differences: {w:#?}");
 }
 
 #[test]
 fn random_tree_models_agree_with_the_reference() {
+    let mut w = Worst::default();
     for seed in 0..60 {
         let text = random_tree_model(seed);
-        agree(&format!("random tree {seed}"), &text, 40, seed);
+        w = w.max(agree(&format!("random tree {seed}"), &text, 40, seed));
     }
+    eprintln!("random trees, worst relative differences: {w:#?}");
 }
 
 #[test]

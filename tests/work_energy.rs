@@ -103,7 +103,8 @@ fn shipped_models_balance_work_and_energy() {
             let motion = Motion::random(&mut rng, m.dof());
             let r = balance(&m, &motion, 4.0);
             eprintln!("{file}: relative residual {r:.2e}");
-            assert!(r < 1e-8, "{file}: work–energy residual {r:e}");
+            // 1.7e-15 measured (README)
+            assert!(r < 2.5e-15, "{file}: work–energy residual {r:e}");
         }
     }
 }
@@ -111,11 +112,15 @@ fn shipped_models_balance_work_and_energy() {
 #[test]
 fn random_tree_models_with_every_element_balance_work_and_energy() {
     let mut rng = Rng::new(12);
+    let mut worst = 0.0_f64;
     for seed in 100..120 {
         let m =
             Interpreted::new(kidym::compiler::compile("tree", &random_tree_model(seed)).unwrap());
         let motion = Motion::random(&mut rng, m.dof());
         let r = balance(&m, &motion, 3.0);
-        assert!(r < 1e-8, "tree {seed}: work–energy residual {r:e}");
+        // 3.9e-15 measured (README)
+        assert!(r < 6e-15, "tree {seed}: work–energy residual {r:e}");
+        worst = worst.max(r);
     }
+    eprintln!("random trees: worst relative residual {worst:.2e}");
 }

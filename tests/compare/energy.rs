@@ -137,7 +137,8 @@ fn simpson_converges_at_order_four() {
             "{:16} total work {:.12} → {:.12} → {:.12}: ratio {ratio:.2}",
             runs[0].configurations[k].name, w[0], w[1], w[2]
         );
-        assert!((10.0..22.0).contains(&ratio), "ratio {ratio}");
+        // 16 for Simpson's rule (README: 15.6–16.0 measured)
+        assert!((15.5..16.1).contains(&ratio), "ratio {ratio}");
     }
     // the public rule: the same ratio on a known integral
     let err = |n: usize| {
@@ -193,7 +194,7 @@ fn the_spiral_of_the_model_file_balances_and_converges() {
             conf.name, w
         );
         assert!(
-            (10.0..22.0).contains(&ratio),
+            (15.5..16.1).contains(&ratio),
             "{}: ratio {ratio}",
             conf.name
         );

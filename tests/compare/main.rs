@@ -82,14 +82,15 @@ fn position(c: &Comparison, name: &str) -> usize {
         .unwrap_or_else(|| panic!("no configuration {name}"))
 }
 
-/// The largest relative balance residual over the feasible configurations, and how many.
+/// The largest relative balance residual over the feasible configurations, and how many;
+/// each must be below 5e-12 (README: 3.4e-12 at worst, on the spiral).
 fn balance(c: &Comparison) -> (f64, usize) {
     let mut worst = 0.0_f64;
     let mut n = 0;
     for k in &c.configurations {
         if let Some(m) = &k.measures {
             let r = m.balance_residual().abs() / m.energy_absolute.max(1e-300);
-            assert!(r < 1e-6, "{}: residual {r:e}", k.name);
+            assert!(r < 5e-12, "{}: residual {r:e}", k.name);
             worst = worst.max(r);
             n += 1;
         }

@@ -72,16 +72,21 @@ fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws_and_the_work_exact() {
             worst[2] = worst[2].max((s.qdd[6 * j + i] - x.d2).abs());
         }
     }
+    eprintln!("on the singularity: joint laws off by {worst:?} (value, rate, acceleration)");
     // values and rates as exact as the IK's next to the singularity; accelerations there
     // lose digits as 1/q5² on every sample near it, the rebuilt one included
     assert!(
-        worst[0] < 1e-9 && worst[1] < 1e-8 && worst[2] < 1e-5,
+        worst[0] < 7e-13 && worst[1] < 4e-10 && worst[2] < 4e-7,
         "joint laws off by {worst:?} (value, rate, acceleration)"
     );
     let got = k.measures.as_ref().unwrap().total_work;
     let want = law_work(a, b, duration, n);
+    eprintln!(
+        "on the singularity: total work {got} J, the law's {want} J, off by {:e}",
+        got - want
+    );
     assert!(
-        (got - want).abs() < 1e-9 * want.abs().max(1.0),
+        (got - want).abs() < 1.5e-12,
         "total work {got} J, the law's {want} J"
     );
 }

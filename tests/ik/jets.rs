@@ -19,6 +19,8 @@ pub(super) fn motion(t: f64) -> [Jet; 6] {
 #[test]
 fn jets_give_exact_joint_rates_and_accelerations() {
     let mut rows = 0;
+    // largest relative error of q̇ and q̈, and largest |J q̇ − twist|
+    let mut worst = [0.0_f64; 3];
     for k in 0..400 {
         let t = k as f64 * 0.01;
         let qj = motion(t);
@@ -38,15 +40,17 @@ fn jets_give_exact_joint_rates_and_accelerations() {
             Err(e) => panic!("t = {t}: {e}"),
         };
         for i in 0..6 {
+            worst[0] = worst[0].max((sol[i].d1 - qj[i].d1).abs() / (1.0 + qj[i].d1.abs()));
+            worst[1] = worst[1].max((sol[i].d2 - qj[i].d2).abs() / (1.0 + qj[i].d2.abs()));
             assert!(
-                (sol[i].d1 - qj[i].d1).abs() < 1e-9 * (1.0 + qj[i].d1.abs()),
+                (sol[i].d1 - qj[i].d1).abs() < 3e-14 * (1.0 + qj[i].d1.abs()),
                 "q̇{} at t = {t}: {} vs {}",
                 i + 1,
                 sol[i].d1,
                 qj[i].d1
             );
             assert!(
-                (sol[i].d2 - qj[i].d2).abs() < 1e-8 * (1.0 + qj[i].d2.abs()),
+                (sol[i].d2 - qj[i].d2).abs() < 2.5e-13 * (1.0 + qj[i].d2.abs()),
                 "q̈{} at t = {t}: {} vs {}",
                 i + 1,
                 sol[i].d2,
@@ -73,14 +77,16 @@ fn jets_give_exact_joint_rates_and_accelerations() {
         ];
         for r in 0..6 {
             let jq: f64 = (0..6).map(|c| j[r][c] * qd[c]).sum();
+            worst[2] = worst[2].max((jq - twist[r]).abs());
             assert!(
-                (jq - twist[r]).abs() < 1e-9,
+                (jq - twist[r]).abs() < 8e-15,
                 "row {r} at t = {t}: J q̇ = {jq}, twist {}",
                 twist[r]
             );
         }
         rows += 1;
     }
+    eprintln!("jets: {rows} samples; worst q̇, q̈ (relative), J q̇ − twist: {worst:?}");
     assert!(rows > 300, "{rows}");
 }
 
@@ -198,6 +204,7 @@ fn a_motion_through_the_wrist_singularity_gives_continuous_joint_laws() {
 #[test]
 fn accurate_next_to_the_wrist_singularity() {
     let mut rng = Rng::new(91);
+    let (mut worst_p, mut worst_r) = (0.0_f64, 0.0_f64);
     for k in 3..=12 {
         for _ in 0..200 {
             let mut q = random_q(&mut rng, &puma560::RANGES);
@@ -206,14 +213,18 @@ fn accurate_next_to_the_wrist_singularity() {
             for (c, s) in puma560::ik_all(&pose, &[q; 8]).iter().enumerate() {
                 let s = s.unwrap_or_else(|e| panic!("q5 = 1e-{k}: {e}"));
                 let (dp, dr) = pose_error(&puma560::forward_kinematics(&s), &pose);
+                (worst_p, worst_r) = (worst_p.max(dp), worst_r.max(dr));
+                // README: 7.8e-16 m, 2.0e-11 at worst (q5 = 1e-12: the rotation loses digits
+                // as the wrist nears the singularity)
                 assert!(
-                    dp < 1e-10 && dr < 1e-10,
+                    dp < 1.5e-15 && dr < 3e-11,
                     "q5 = 1e-{k}, {}: FK(IK) off by {dp:e} m, {dr:e}",
                     puma560::CONFIGURATIONS[c]
                 );
             }
         }
     }
+    eprintln!("next to the wrist singularity: FK∘IK worst {worst_p:.1e} m, {worst_r:.1e}");
 }
 
 #[test]

@@ -60,7 +60,8 @@ macro_rules! fk_ik_identity {
                 let name = $m::CONFIGURATIONS[k];
                 let s = s.unwrap_or_else(|e| panic!("{name} at q = {q:?}: {e}"));
                 let (dp, dr) = pose_error(&$m::forward_kinematics(&s), &pose);
-                assert!(dp < 1e-10 && dr < 1e-10, "{name} at q = {q:?}: FK(IK) off by {dp:e} m, {dr:e}");
+                // README: 8.9e-16 m and 3.6e-15 at worst, both models
+                assert!(dp < 1.5e-15 && dr < 6e-15, "{name} at q = {q:?}: FK(IK) off by {dp:e} m, {dr:e}");
                 (worst_p, worst_r) = (worst_p.max(dp), worst_r.max(dr));
                 found |= angle_distance(&s, &q) < 1e-8;
                 // the solutions are distinct
@@ -180,7 +181,7 @@ fn puma560_equals_robotics_toolbox_ikine_a_for_every_configuration() {
         let got = puma560::ik_all(&pose, &[[0.0; 6]; 8])[k].unwrap();
         let d = angle_distance(&got, &want);
         assert!(
-            d < 1e-9,
+            d < 5e-14, // README: 3.5e-14 at worst
             "pose {} config {}: {got:?} vs RTB {want:?}",
             &r[0],
             &r[1]

@@ -58,6 +58,8 @@ fn near_pieper_wrist_is_solved_by_newton_refinement_in_every_configuration() {
         }
     }
     eprintln!("near-Pieper: worst {worst:.1e}, at most {most} Newton iterations");
+    // README: 7.0e-14 and 4 iterations
+    assert!(worst < 1e-13 && most <= 4, "{worst:e}, {most} iterations");
     // without enough tolerance the model is refused, with the size of the miss
     let text = std::fs::read_to_string("tests/data/puma560_near_pieper.toml")
         .unwrap()
