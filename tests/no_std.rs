@@ -1,18 +1,29 @@
 //! Builds `tests/no_std_check` — a `#![no_std]` crate that expands both shipped models with
-//! kidym's default features off — as a separate cargo project, so that no feature of this
-//! workspace (such as the runtime's `std`) is unified into it.
+//! kidym's default features off. It is a workspace member, built here by a cargo invocation
+//! of its own (`-p`), so that no feature of another member (such as kidym's `std`) is
+//! unified into it, while it shares the workspace's target directory and, built with the
+//! `test` profile like the rest of `cargo test`, the artifacts of the compiler and its
+//! dependencies: they are not built again.
 
 use std::process::Command;
 
+fn cargo() -> Command {
+    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"));
+    cmd
+}
+
 #[test]
 fn generated_modules_build_in_a_no_std_crate() {
-    let root = env!("CARGO_MANIFEST_DIR");
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let out = Command::new(cargo)
-        .args(["build", "--quiet", "--manifest-path"])
-        .arg(format!("{root}/tests/no_std_check/Cargo.toml"))
-        .arg("--target-dir")
-        .arg(format!("{root}/target/no_std_check"))
+    let out = cargo()
+        .args([
+            "build",
+            "--quiet",
+            "--profile",
+            "test",
+            "-p",
+            "kidym-no-std-check",
+        ])
         .output()
         .expect("cargo runs");
     assert!(
@@ -20,4 +31,45 @@ fn generated_modules_build_in_a_no_std_crate() {
         "the no_std crate does not build:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// The build above means something only if the runtime it links has no `std`: the
+/// features cargo resolves for that package alone (proc-macro dependencies left out: the
+/// compiler inside the macro runs on the host, with std).
+#[test]
+fn the_no_std_crate_gets_the_runtime_without_std() {
+    let out = cargo()
+        .args([
+            "tree",
+            "--quiet",
+            "-p",
+            "kidym-no-std-check",
+            "-e",
+            "normal,no-proc-macro",
+            "--prefix",
+            "none",
+            "--format",
+            "{p} features=[{f}]",
+        ])
+        .output()
+        .expect("cargo runs");
+    let tree = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "cargo tree failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let runtime: Vec<&str> = tree
+        .lines()
+        .filter(|l| l.starts_with("kidym-runtime "))
+        .collect();
+    assert!(!runtime.is_empty(), "{tree}");
+    for line in runtime {
+        assert!(
+            line.ends_with("features=[]"),
+            "the runtime has features: {line}"
+        );
+    }
+    let kidym: Vec<&str> = tree.lines().filter(|l| l.starts_with("kidym v")).collect();
+    assert!(kidym.iter().all(|l| l.ends_with("features=[]")), "{tree}");
 }

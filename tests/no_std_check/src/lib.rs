@@ -1,6 +1,11 @@
 //! The generated modules of the shipped models, in a `#![no_std]` crate whose kidym
 //! dependency has no `std` feature: generated code needs neither std nor an allocator.
+//!
+//! trybuild's generated crate for this crate's compile-fail test (tests/ui.rs) depends on
+//! this library too; it is built there with `--cfg trybuild` and left empty, since that test
+//! points the macro's relative paths at the workspace root (`KIDYM_MANIFEST_DIR`).
 #![no_std]
+#![cfg(not(trybuild))]
 
 kidym::model!("../../models/puma560.toml");
 kidym::model!("../../models/welder.toml");
