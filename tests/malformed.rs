@@ -53,7 +53,8 @@ fn has_location(text: &str, path: &str) -> bool {
 
 #[test]
 fn corpus_is_large_enough() {
-    assert!(corpus().len() >= 24, "{} files", corpus().len());
+    // the README's "How it is checked" table states this number
+    assert_eq!(corpus().len(), 105, "update the README's count of malformed models");
 }
 
 #[test]
