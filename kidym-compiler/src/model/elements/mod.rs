@@ -190,16 +190,21 @@ impl Ctx<'_> {
         head: &std::ops::Range<usize>,
     ) -> Option<&'s Str> {
         if v.is_none() {
-            self.error(
-                Diagnostic::new(
-                    format!("this `{kind}` element has no `{key}`"),
-                    head.clone(),
-                )
-                .label(format!("`{key}` missing"))
-                .help(format!("add {}", key_example(key))),
-            );
+            self.missing(key, kind, head);
         }
         v.as_ref()
+    }
+
+    /// Reports that a `kind` element lacks its required `key`.
+    fn missing(&mut self, key: &str, kind: &str, head: &std::ops::Range<usize>) {
+        self.error(
+            Diagnostic::new(
+                format!("this `{kind}` element has no `{key}`"),
+                head.clone(),
+            )
+            .label(format!("`{key}` missing"))
+            .help(format!("add {}", key_example(key))),
+        );
     }
 
     fn required_number(
@@ -212,14 +217,7 @@ impl Ctx<'_> {
         match v {
             Some(n) => self.number(n, key),
             None => {
-                self.error(
-                    Diagnostic::new(
-                        format!("this `{kind}` element has no `{key}`"),
-                        head.clone(),
-                    )
-                    .label(format!("`{key}` missing"))
-                    .help(format!("add {}", key_example(key))),
-                );
+                self.missing(key, kind, head);
                 None
             }
         }
