@@ -168,22 +168,10 @@ fn parts(c: &mut Criterion) {
     let hint = [0.0; 6];
     let hints = [hint; 8];
     let interp = interpreter();
-    // ik_all's outputs: per configuration q (6), excess (3), spread (3)
+    // what ik_all hands to the finishing, computed beforehand by the interpreter
     let raws: Vec<[ClosedForm<f64>; 8]> = poses
         .iter()
-        .map(|p| {
-            let raw = interp
-                .call("ik_all", &[&p.to_array(), &hints.concat()])
-                .unwrap();
-            std::array::from_fn(|k| {
-                let at = |j: usize| raw[12 * k + j];
-                ClosedForm {
-                    q: std::array::from_fn(at),
-                    excess: std::array::from_fn(|j| at(6 + j)),
-                    spread: std::array::from_fn(|j| at(9 + j)),
-                }
-            })
-        })
+        .map(|p| interp.closed_forms(p, &hints).unwrap().try_into().unwrap())
         .collect();
     let mut rng = common::Rng::new(0xA7A2);
     let pairs: Vec<[(f64, f64); 20]> = poses

@@ -54,7 +54,11 @@ fn has_location(text: &str, path: &str) -> bool {
 #[test]
 fn corpus_is_large_enough() {
     // the README's "How it is checked" table states this number
-    assert_eq!(corpus().len(), 105, "update the README's count of malformed models");
+    assert_eq!(
+        corpus().len(),
+        105,
+        "update the README's count of malformed models"
+    );
 }
 
 #[test]

@@ -117,7 +117,7 @@ impl Interpreted {
         let name = format!("ik_{}", self.configurations().get(config)?);
         let hint_s = hint.map(S::cst);
         let raw = self.run_generic(&name, &[&pose.to_array(), &hint_s])?;
-        Some(self.finish(&raw, pose, hint))
+        Some(self.finish(&closed_form(&raw), pose, hint))
     }
 
     /// Inverse kinematics of every configuration at once (as the generated `ik_all`).
@@ -126,18 +126,30 @@ impl Interpreted {
         pose: &Pose<S>,
         hints: &[[f64; 6]],
     ) -> Option<Vec<Result<[S; 6], IkError>>> {
-        let flat: Vec<S> = hints.iter().flatten().map(|&h| S::cst(h)).collect();
-        if hints.len() != self.configurations().len() {
-            return None;
-        }
-        let raw = self.run_generic("ik_all", &[&pose.to_array(), &flat])?;
-        let per = crate::catalogue::Shape::Ik.outputs(&self.constants().dims);
+        let all = self.closed_forms(pose, hints)?;
         Some(
-            raw.chunks(per)
+            all.iter()
                 .zip(hints)
                 .map(|(c, h)| self.finish(c, pose, h))
                 .collect(),
         )
+    }
+
+    /// Every configuration's closed-form solution before the runtime finishes it — what
+    /// the generated `ik_all` hands to `kidym_runtime::ik::finish` (for benchmarks and
+    /// checks of the finishing alone).
+    pub fn closed_forms<S: Scalar>(
+        &self,
+        pose: &Pose<S>,
+        hints: &[[f64; 6]],
+    ) -> Option<Vec<ClosedForm<S>>> {
+        if hints.len() != self.configurations().len() {
+            return None;
+        }
+        let flat: Vec<S> = hints.iter().flatten().map(|&h| S::cst(h)).collect();
+        let raw = self.run_generic("ik_all", &[&pose.to_array(), &flat])?;
+        let per = crate::catalogue::Shape::Ik.outputs(&self.constants().dims);
+        Some(raw.chunks(per).map(closed_form).collect())
     }
 
     /// The tool's pose from three of its points (as the generated `tool_pose_from_points`).
@@ -170,21 +182,21 @@ impl Interpreted {
         let name = format!("ik_{}", self.configurations().get(config)?);
         let hint_s = hint.map(S::cst);
         let raw = self.run_generic(&name, &[&pose.to_array(), &hint_s])?;
-        Some(self.finish_report(&raw, pose, hint))
+        Some(self.finish_report(&closed_form(&raw), pose, hint))
     }
 
     fn finish<S: Scalar>(
         &self,
-        raw: &[S],
+        solution: &ClosedForm<S>,
         pose: &Pose<S>,
         hint: &[f64; 6],
     ) -> Result<[S; 6], IkError> {
-        self.finish_report(raw, pose, hint).map(|(q, _)| q)
+        self.finish_report(solution, pose, hint).map(|(q, _)| q)
     }
 
     fn finish_report<S: Scalar>(
         &self,
-        raw: &[S],
+        solution: &ClosedForm<S>,
         pose: &Pose<S>,
         hint: &[f64; 6],
     ) -> Result<([S; 6], Option<ik::Refinement>), IkError> {
@@ -193,14 +205,7 @@ impl Interpreted {
             return Err(IkError::NotFinite);
         };
         let ranges = k.arm_ranges();
-        let mut r = Reader(raw);
-        // the fields in the order of `catalogue::CLOSED_FORM`
-        let solution = ClosedForm {
-            q: r.array(),
-            excess: r.array(),
-            spread: r.array(),
-        };
-        let q = ik::finish(&solution, pose, &ranges, hint, constants.reach_tolerance)?;
+        let q = ik::finish(solution, pose, &ranges, hint, constants.reach_tolerance)?;
         if !constants.refine {
             return Ok((q, None));
         }
@@ -298,6 +303,17 @@ impl kidym_runtime::ArmModel for Interpreted {
     }
     fn motor(&self, i: usize) -> Option<kidym_runtime::Motor> {
         self.constants().motors[i]
+    }
+}
+
+/// A configuration's program outputs as the closed form they are, in the order of
+/// `catalogue::CLOSED_FORM`.
+fn closed_form<S: Copy>(raw: &[S]) -> ClosedForm<S> {
+    let mut r = Reader(raw);
+    ClosedForm {
+        q: r.array(),
+        excess: r.array(),
+        spread: r.array(),
     }
 }
 
