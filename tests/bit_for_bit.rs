@@ -89,6 +89,37 @@ macro_rules! compare_model {
                 &ac,
                 &call("body_accelerations", &[&q, &qd, &qdd]),
             );
+            let flat = |m: &[[f64; $m::DOF]; $m::DOF]| -> Vec<f64> {
+                m.iter().flatten().copied().collect()
+            };
+            same_bits(
+                "mass_matrix",
+                &flat(&$m::mass_matrix(&q)),
+                &call("mass_matrix", &[&q]),
+            );
+            same_bits(
+                "gravity_vector",
+                &$m::gravity_vector(&q),
+                &call("gravity_vector", &[&q]),
+            );
+            same_bits(
+                "bias_forces",
+                &$m::bias_forces(&q, &qd),
+                &call("bias_forces", &[&q, &qd]),
+            );
+            same_bits(
+                "coriolis_matrix",
+                &flat(&$m::coriolis_matrix(&q, &qd)),
+                &call("coriolis_matrix", &[&q, &qd]),
+            );
+            // τ: the drive values of the random state, plus a random offset
+            let tau: [f64; $m::DOF] =
+                $m::inverse_dynamics(t, &q, &qd, &qdd).map(|x| x + rng.range(-5.0, 5.0));
+            same_bits(
+                "forward_dynamics",
+                &$m::forward_dynamics(t, &q, &qd, &tau),
+                &call("forward_dynamics", &[&[t], &q, &qd, &tau]),
+            );
             // The trait objects agree too.
             let mut a = vec![0.0; $m::DOF];
             let mut b = vec![0.0; $m::DOF];

@@ -163,6 +163,11 @@ fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, V
         Kind::BodyTwists => m.body_twists(false).into_iter().flatten().collect(),
         Kind::Jacobian if has_tool => m.tool_jacobian(tool).into_iter().flatten().collect(),
         Kind::BodyAccelerations => m.body_twists(true).into_iter().flatten().collect(),
+        Kind::MassMatrix => m.mass_matrix().into_iter().flatten().collect(),
+        Kind::GravityVector => m.gravity_vector(),
+        Kind::BiasForces => m.bias_forces(),
+        Kind::CoriolisMatrix => m.coriolis_matrix().into_iter().flatten().collect(),
+        Kind::ForwardDynamics => m.forward_dynamics(),
         Kind::ForwardKinematics | Kind::Jacobian => Vec::new(),
         k => unreachable!("{k:?} is not a mechanics function"),
     };
@@ -174,6 +179,7 @@ fn mechanics(m: &mut Mechanics, entry: &Entry, tool: usize) -> Result<Program, V
             ArgGroup::Coordinates => m.q_vars(),
             ArgGroup::Rates => m.qd_vars(),
             ArgGroup::Accelerations => m.qdd_vars(),
+            ArgGroup::Drives => m.tau_vars(),
             other => unreachable!("mechanics functions take states, not {other:?}"),
         })
         .collect();

@@ -31,6 +31,8 @@ pub enum ArgGroup {
     Hints,
     /// Three points of the tool, absolute frame.
     Points,
+    /// The drive values `τ` (N·m or N), in the order of the coordinates.
+    Drives,
 }
 
 impl ArgGroup {
@@ -45,6 +47,7 @@ impl ArgGroup {
             ArgGroup::Hint => "hint",
             ArgGroup::Hints => "hints",
             ArgGroup::Points => "points",
+            ArgGroup::Drives => "tau",
         }
     }
 
@@ -52,7 +55,10 @@ impl ArgGroup {
     pub fn inputs(self, dims: &Dims) -> usize {
         match self {
             ArgGroup::Time | ArgGroup::Hint => 1,
-            ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => dims.dof,
+            ArgGroup::Coordinates
+            | ArgGroup::Rates
+            | ArgGroup::Accelerations
+            | ArgGroup::Drives => dims.dof,
             ArgGroup::Pose => 7,
             ArgGroup::Hints => dims.configurations,
             ArgGroup::Points => 9,
@@ -77,6 +83,8 @@ pub enum Shape {
     TwistPerBody,
     /// `[[S; dof]; 6]`: a geometric Jacobian (rows: linear, then angular velocity).
     Jacobian,
+    /// `[[S; dof]; dof]`: a joint-space matrix (mass matrix, Coriolis matrix), row by row.
+    Matrix,
     /// `Result<[S; 6], IkError>` of one configuration: its program computes a
     /// [`kidym_runtime::ik::ClosedForm`] (see [`CLOSED_FORM`]), the runtime finishes it
     /// (and refines it by Newton's method where the model's wrist needs it).
@@ -104,6 +112,7 @@ impl Shape {
             Shape::PointPerPoint => 3 * dims.points,
             Shape::TwistPerBody => 6 * dims.bodies,
             Shape::Jacobian => 6 * dims.dof,
+            Shape::Matrix => dims.dof * dims.dof,
             Shape::Ik => closed_form_len(),
             Shape::IkAll => closed_form_len() * dims.configurations,
             Shape::PointsPose => POINTS_FIT.iter().map(|p| p.1).sum(),
@@ -171,6 +180,16 @@ pub enum Kind {
     Jacobian,
     /// Every body's acceleration.
     BodyAccelerations,
+    /// The joint-space mass matrix.
+    MassMatrix,
+    /// The gravity vector.
+    GravityVector,
+    /// The bias forces (Coriolis, centrifugal, gravity).
+    BiasForces,
+    /// The Coriolis matrix from the Christoffel symbols.
+    CoriolisMatrix,
+    /// Forward dynamics with every element.
+    ForwardDynamics,
     /// One IK configuration (one function per configuration).
     Ik,
     /// Every IK configuration at once.
@@ -222,7 +241,7 @@ impl Entry {
     }
 }
 
-use ArgGroup::{Accelerations as Qdd, Coordinates as Q, Rates as Qd, Time as T};
+use ArgGroup::{Accelerations as Qdd, Coordinates as Q, Drives as Tau, Rates as Qd, Time as T};
 
 /// Every generated function, in the order they are emitted.
 pub const CATALOGUE: &[Entry] = &[
@@ -323,6 +342,46 @@ pub const CATALOGUE: &[Entry] = &[
         doc: "Acceleration of the origin and angular acceleration of every body frame, absolute frame.",
     },
     Entry {
+        kind: Kind::MassMatrix,
+        name: "mass_matrix",
+        args: &[Q],
+        shape: Shape::Matrix,
+        presence: Presence::Always,
+        doc: "Joint-space mass matrix `M(q)` (kg·m², kg·m or kg), symmetric, with the rotors' reflected inertias `G² Jm` on the diagonal as in inverse dynamics, so that the inertial part of `inverse_dynamics` is `M(q) q̈`. By the composite-rigid-body algorithm over the joint tree; only the upper triangle is computed, the lower one is its mirror.",
+    },
+    Entry {
+        kind: Kind::GravityVector,
+        name: "gravity_vector",
+        args: &[Q],
+        shape: Shape::PerCoordinate,
+        presence: Presence::Always,
+        doc: "Gravity vector `g(q)`: the drive values that hold the rigid bodies still against gravity, `rigid_body_dynamics(q, 0, 0)` (no springs or other elements).",
+    },
+    Entry {
+        kind: Kind::BiasForces,
+        name: "bias_forces",
+        args: &[Q, Qd],
+        shape: Shape::PerCoordinate,
+        presence: Presence::Always,
+        doc: "Bias forces `C(q, q̇) q̇ + g(q)` of the rigid bodies: Coriolis, centrifugal and gravity, `rigid_body_dynamics(q, qd, 0)`. Springs, dampers, friction, the rotors' friction and given forces are not included (`forward_dynamics` includes them).",
+    },
+    Entry {
+        kind: Kind::CoriolisMatrix,
+        name: "coriolis_matrix",
+        args: &[Q, Qd],
+        shape: Shape::Matrix,
+        presence: Presence::Always,
+        doc: "Coriolis matrix `C(q, q̇)` from the Christoffel symbols of `mass_matrix`, `C_ij = Σ_k ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`: `C q̇ + g = bias_forces` and `Ṁ − 2C` is skew-symmetric.",
+    },
+    Entry {
+        kind: Kind::ForwardDynamics,
+        name: "forward_dynamics",
+        args: &[T, Q, Qd, Tau],
+        shape: Shape::PerCoordinate,
+        presence: Presence::Always,
+        doc: "Forward dynamics: the accelerations `q̈` that the drive values `tau` (in the order of the coordinates) produce at the state `(t, q, qd)`, with gravity and every element of the model, so that `inverse_dynamics(t, q, qd, q̈) = tau`. Solves `M(q) q̈ = tau − inverse_dynamics(t, q, qd, 0)` by a straight-line `Lᵀ D L` factorisation of the mass matrix along the joint tree (no fill-in across branches). Coulomb friction enters with `sign(q̇)`, which is 0 at `q̇ = 0`: there it contributes nothing (no sticking). A mass matrix that is singular (a joint moving no mass) gives non-finite values.",
+    },
+    Entry {
         kind: Kind::Ik,
         name: "ik_{}",
         args: &[ArgGroup::Pose, ArgGroup::Hint],
@@ -382,7 +441,11 @@ mod tests {
         // below the catalogue, so this holds the two lists together.
         use crate::model::names::GENERATED_FUNCTIONS;
         for e in CATALOGUE.iter().filter(|e| !e.name.contains("{}")) {
-            assert!(GENERATED_FUNCTIONS.contains(&e.name), "{} not in names.rs", e.name);
+            assert!(
+                GENERATED_FUNCTIONS.contains(&e.name),
+                "{} not in names.rs",
+                e.name
+            );
         }
     }
 

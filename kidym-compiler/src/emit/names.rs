@@ -45,7 +45,12 @@ const RESERVED: &[&str] = &[
 /// after it.
 fn usable(name: &str) -> bool {
     use crate::model::names::{GENERATED_FUNCTIONS, GENERATED_ITEMS, PRELUDE_VARIANTS};
-    let taken = [RESERVED, GENERATED_ITEMS, GENERATED_FUNCTIONS, PRELUDE_VARIANTS];
+    let taken = [
+        RESERVED,
+        GENERATED_ITEMS,
+        GENERATED_FUNCTIONS,
+        PRELUDE_VARIANTS,
+    ];
     !taken.iter().any(|list| list.contains(&name))
         && !name.starts_with("ik_")
         && !name.starts_with("motion_")

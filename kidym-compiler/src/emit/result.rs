@@ -55,6 +55,10 @@ pub(super) fn result(
             let rows = outs.chunks(dims.dof.max(1)).map(|c| quote!([#(#c),*]));
             (quote!([[S; #dof]; 6]), quote!([#(#rows),*]))
         }
+        Shape::Matrix => {
+            let rows = outs.chunks(dims.dof.max(1)).map(|c| quote!([#(#c),*]));
+            (quote!([[S; #dof]; #dof]), quote!([#(#rows),*]))
+        }
         Shape::Ik if !refine => {
             let finish = ik_finish(runtime, outs, &quote!(hint), Refine::No);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)

@@ -36,7 +36,10 @@ pub(super) fn signature(f: &Function, cx: &Context<'_>) -> Signature {
                 patterns.push(quote!(#(#t)*));
                 arrays.push(quote!(#arg));
             }
-            ArgGroup::Coordinates | ArgGroup::Rates | ArgGroup::Accelerations => {
+            ArgGroup::Coordinates
+            | ArgGroup::Rates
+            | ArgGroup::Accelerations
+            | ArgGroup::Drives => {
                 let idents = take(dims.dof);
                 params.push(quote!(#arg: &[S; #dof]));
                 patterns.push(quote!([#(#idents),*]));

@@ -84,7 +84,10 @@ pub struct IkPrograms {
 }
 
 /// Derives the IK programs of a model with `[ik]` (`None` without).
-pub fn derive_programs(model: &Model, tree: &JointTree) -> Result<Option<IkPrograms>, Vec<Diagnostic>> {
+pub fn derive_programs(
+    model: &Model,
+    tree: &JointTree,
+) -> Result<Option<IkPrograms>, Vec<Diagnostic>> {
     let Some(spec) = &model.ik else {
         return Ok(None);
     };

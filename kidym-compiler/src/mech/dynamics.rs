@@ -170,7 +170,9 @@ impl Mechanics<'_> {
             .collect()
     }
 
-    fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {
+    /// Recursive Newton–Euler of the rigid bodies with the given forces `loads`; one drive
+    /// value per coordinate.
+    pub(crate) fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {
         let motions = self.node_motions();
         let n = self.tree.nodes.len();
         let mut force: Vec<V3> = Vec::with_capacity(n);
@@ -246,7 +248,7 @@ impl Mechanics<'_> {
     }
 
     /// What the elements on coordinate `i` add to its drive.
-    fn element_terms(&mut self, i: usize) -> ExprId {
+    pub(crate) fn element_terms(&mut self, i: usize) -> ExprId {
         let model = self.model;
         let (q, qd, qdd) = (self.q[i], self.qd[i], self.qdd[i]);
         let mut terms = Vec::new();

@@ -7,13 +7,18 @@
 //!   accelerations (by symbolic time derivatives of the poses);
 //! - [`dynamics`]: inverse dynamics by a symbolic recursive Newton–Euler pass over the
 //!   [`tree::JointTree`], plus springs, dampers, friction, rotors and given forces;
-//! - [`energy`]: kinetic and potential energy, dissipated and external power.
+//! - [`energy`]: kinetic and potential energy, dissipated and external power;
+//! - [`mass_matrix`]: the mass matrix by the composite-rigid-body algorithm, gravity and bias
+//!   vectors, the Coriolis matrix;
+//! - [`forward`]: forward dynamics through a straight-line factorisation of the mass matrix.
 //!
 //! The joint frames are built once and shared by everything else.
 
 pub mod dynamics;
 pub mod energy;
+pub mod forward;
 pub mod kinematics;
+pub mod mass_matrix;
 pub mod spatial;
 pub mod tree;
 
@@ -38,6 +43,9 @@ pub struct Mechanics<'m> {
     pub qdd: Vec<ExprId>,
     /// Time.
     pub t: ExprId,
+    /// The drive values `τ` of forward dynamics, created on first use (see
+    /// [`Mechanics::tau_vars`]).
+    pub tau: Vec<ExprId>,
     /// Per node: rotation from node frame to parent node frame, and the node origin in the
     /// parent node frame.
     joints: Vec<(M3, V3)>,
@@ -63,6 +71,7 @@ impl<'m> Mechanics<'m> {
             qd,
             qdd,
             t,
+            tau: Vec::new(),
             joints: Vec::new(),
             world: Vec::new(),
         };
@@ -87,6 +96,26 @@ impl<'m> Mechanics<'m> {
     /// The variables of `q̈`, in order.
     pub fn qdd_vars(&self) -> Vec<VarId> {
         self.vars(&self.qdd)
+    }
+
+    /// The variables of the drive values `τ`, in coordinate order, created on first use —
+    /// after every other variable, so the functions without them are built as before. Each
+    /// is `<coordinate>_tau`, with `_` appended until it names no other variable (a
+    /// coordinate may itself be called `q1_tau`).
+    pub fn tau_vars(&mut self) -> Vec<VarId> {
+        if self.tau.len() != self.q.len() {
+            let model = self.model;
+            self.tau = (model.coordinates.iter())
+                .map(|c| {
+                    let mut name = format!("{}_tau", c.name);
+                    while self.g.var_id(&name).is_some() {
+                        name.push('_');
+                    }
+                    self.g.var(&name)
+                })
+                .collect();
+        }
+        self.vars(&self.tau)
     }
 
     /// The variable of `t`.

@@ -1,0 +1,85 @@
+//! Forward dynamics: `M(q) q̈ = τ − h(t, q, q̇)` solved in straight-line code.
+//!
+//! `h` is inverse dynamics at `q̈ = 0` with every element (gravity, Coriolis and
+//! centrifugal terms, springs, dampers, Coulomb friction, the rotors' friction, given
+//! forces); the only term proportional to `q̈` besides the rigid bodies' is the rotors'
+//! `G² Jm q̈`, which [`Mechanics::mass_matrix`] holds. So `inverse_dynamics(t, q, q̇,
+//! forward_dynamics(t, q, q̇, τ)) = τ`.
+//!
+//! The solve factorises `M = Lᵀ D L` (`L` unit lower triangular in the joint tree's node
+//! order, parents before children) from the leaves up, as in Featherstone's LTDL: a node's
+//! row only touches its ancestors, so two branches never fill each other's zeros, and the
+//! zeros fold away in the graph. `D` is positive for a positive definite `M`; a joint that
+//! moves no mass or inertia makes it zero and the result non-finite (no panic).
+
+use super::Mechanics;
+use crate::sym::ExprId;
+
+impl Mechanics<'_> {
+    /// The accelerations `q̈`, in coordinate order, from the drive values `τ`
+    /// ([`Mechanics::tau_vars`]).
+    pub fn forward_dynamics(&mut self) -> Vec<ExprId> {
+        self.tau_vars();
+        let m = self.mass_matrix();
+        let h = self.free_drives();
+        let n = m.len();
+        let node_of = self.tree.node_of.clone();
+        let coord: Vec<usize> = self.tree.nodes.iter().map(|k| k.coordinate).collect();
+        // in node order
+        let mut a: Vec<Vec<ExprId>> = (0..n)
+            .map(|k| (0..n).map(|j| m[coord[k]][coord[j]]).collect())
+            .collect();
+        let rhs: Vec<ExprId> = (0..n)
+            .map(|k| self.g.sub(self.tau[coord[k]], h[coord[k]]))
+            .collect();
+        let g = &mut self.g;
+        for k in (0..n).rev() {
+            for i in (0..k).rev() {
+                let l = g.div(a[k][i], a[k][k]);
+                let row_k: Vec<ExprId> = a[k][..=i].to_vec();
+                for (j, &akj) in row_k.iter().enumerate() {
+                    let p = g.mul(l, akj);
+                    a[i][j] = g.sub(a[i][j], p);
+                }
+                a[k][i] = l;
+            }
+        }
+        // Lᵀ z = rhs, from the leaves
+        let mut z = rhs;
+        for i in (0..n).rev() {
+            let terms: Vec<ExprId> = (i + 1..n).map(|k| g.mul(a[k][i], z[k])).collect();
+            let s = g.sum(terms);
+            z[i] = g.sub(z[i], s);
+        }
+        // D y = z, then L x = y, from the root
+        let mut x: Vec<ExprId> = (0..n).map(|k| g.div(z[k], a[k][k])).collect();
+        for k in 0..n {
+            let terms: Vec<ExprId> = (0..k).map(|i| g.mul(a[k][i], x[i])).collect();
+            let s = g.sum(terms);
+            x[k] = g.sub(x[k], s);
+        }
+        let out: Vec<ExprId> = (0..n).map(|c| x[node_of[c]]).collect();
+        for (c, &e) in out.iter().enumerate() {
+            let name = format!("qdd_{}", self.model.coordinates[c].name);
+            self.g.name(e, name);
+        }
+        out
+    }
+
+    /// Inverse dynamics at `q̈ = 0` with every element: what the drives need before any
+    /// acceleration.
+    fn free_drives(&mut self) -> Vec<ExprId> {
+        let zeros = vec![self.g.zero(); self.q.len()];
+        let qdd = std::mem::replace(&mut self.qdd, zeros);
+        let loads = self.node_loads();
+        let tau = self.newton_euler(&loads);
+        let out = (tau.into_iter().enumerate())
+            .map(|(i, t)| {
+                let extra = self.element_terms(i);
+                self.g.add(t, extra)
+            })
+            .collect();
+        self.qdd = qdd;
+        out
+    }
+}

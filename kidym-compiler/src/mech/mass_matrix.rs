@@ -1,0 +1,243 @@
+//! The joint-space mass matrix by the composite-rigid-body algorithm (CRBA), and the
+//! vectors and matrices of the equation of motion built from it and from Newton–Euler.
+//!
+//! CRBA over the [`super::tree::JointTree`]: a backward pass folds every node's composite
+//! rigid body (mass, first moment, inertia about the node origin, in the node frame) into
+//! its parent's; then, per node `i`, the spatial force `Iᶜᵢ Sᵢ` that a unit rate of its joint
+//! needs is carried from node `i` to the root, and its component along each ancestor's
+//! joint axis is one entry `M[ancestor][i]` of the upper triangle. Entries of two nodes on
+//! different branches are exactly zero and never built; the lower triangle is the mirror.
+//! Compared with one Newton–Euler pass per column (`q̇ = 0`, no gravity, unit `q̈ᵢ`), each
+//! node's composite is transformed once and each column costs one 6-vector per ancestor,
+//! not a whole pass.
+//!
+//! The rotors' reflected inertias `G² Jm` are on the diagonal, as in inverse dynamics (their
+//! gyroscopic coupling is not modelled there either), so that `inverse_dynamics(t, q, q̇, q̈)
+//! − inverse_dynamics(t, q, q̇, 0) = M(q) q̈` exactly.
+
+use super::Mechanics;
+use super::spatial::{self, M3, V3};
+use crate::model::JointKind;
+use crate::sym::{ExprId, Graph};
+use std::collections::HashMap;
+
+/// A composite rigid body in a node frame: mass, first moment `m c`, inertia about the
+/// node origin (symmetric; the lower entries are the upper ones).
+#[derive(Clone, Copy, Debug)]
+struct Composite {
+    mass: f64,
+    first_moment: V3,
+    inertia: M3,
+}
+
+impl Mechanics<'_> {
+    /// The mass matrix `M(q)`, rows in coordinate order; `m[i][j]` and `m[j][i]` are the
+    /// same expression.
+    pub fn mass_matrix(&mut self) -> Vec<Vec<ExprId>> {
+        let n = self.tree.nodes.len();
+        let composites = self.composites();
+        let zero = self.g.zero();
+        let dof = self.model.dof();
+        let mut m = vec![vec![zero; dof]; dof];
+        for (i, c) in composites.iter().enumerate().take(n) {
+            let node = self.tree.nodes[i].clone();
+            let g = &mut self.g;
+            // the spatial force (f, n) at node i's origin that a unit joint rate needs
+            let (mut f, mut nn) = match node.kind {
+                JointKind::Revolute => {
+                    let hxu = spatial::cross_const(g, c.first_moment, node.axis);
+                    let f = [g.neg(hxu[0]), g.neg(hxu[1]), g.neg(hxu[2])];
+                    (f, spatial::mv_const(g, &c.inertia, node.axis))
+                }
+                JointKind::Prismatic => (
+                    spatial::vconst(g, node.axis.map(|a| a * c.mass)),
+                    spatial::cross_const(g, c.first_moment, node.axis),
+                ),
+            };
+            let mut j = i;
+            loop {
+                let nj = &self.tree.nodes[j];
+                let along = match nj.kind {
+                    JointKind::Revolute => nn,
+                    JointKind::Prismatic => f,
+                };
+                let (axis, scale, cj) = (nj.axis, nj.scale, nj.coordinate);
+                let d = spatial::dot_const(&mut self.g, axis, along);
+                let e = self.g.scale(scale * node.scale, d);
+                let (a, b) = (
+                    &self.model.coordinates[cj].name,
+                    &self.model.coordinates[node.coordinate].name,
+                );
+                self.g.name(e, format!("m_{a}_{b}"));
+                m[cj][node.coordinate] = e;
+                m[node.coordinate][cj] = e;
+                let Some(p) = nj.parent else { break };
+                let (r_mat, r) = self.joint(j);
+                let g = &mut self.g;
+                f = spatial::mv(g, &r_mat, f);
+                let rn = spatial::mv(g, &r_mat, nn);
+                let rxf = spatial::cross(g, r, f);
+                nn = spatial::vadd(g, rn, rxf);
+                j = p;
+            }
+        }
+        let model = self.model;
+        for r in &model.rotors {
+            let i = r.coordinate;
+            let jm = self.g.cst(r.ratio * r.ratio * r.inertia);
+            m[i][i] = self.g.add(m[i][i], jm);
+        }
+        m
+    }
+
+    /// Every node's composite rigid body (itself and all nodes below it), in its frame.
+    fn composites(&mut self) -> Vec<Composite> {
+        let mut out: Vec<Composite> = Vec::with_capacity(self.tree.nodes.len());
+        for node in &self.tree.nodes {
+            let g = &mut self.g;
+            out.push(Composite {
+                mass: node.mass,
+                first_moment: spatial::vconst(g, node.first_moment),
+                inertia: spatial::mconst(g, &node.inertia),
+            });
+        }
+        for k in (0..out.len()).rev() {
+            let Some(p) = self.tree.nodes[k].parent else {
+                continue;
+            };
+            let (r_mat, r) = self.joint(k);
+            let moved = shift(&mut self.g, &out[k], &r_mat, r);
+            let g = &mut self.g;
+            let parent = &mut out[p];
+            parent.mass += moved.mass;
+            parent.first_moment = spatial::vadd(g, parent.first_moment, moved.first_moment);
+            for a in 0..3 {
+                for b in a..3 {
+                    let s = g.add(parent.inertia[a][b], moved.inertia[a][b]);
+                    parent.inertia[a][b] = s;
+                    parent.inertia[b][a] = s;
+                }
+            }
+        }
+        for (k, c) in out.iter().enumerate() {
+            let label = self.node_label(k);
+            self.g.name3(c.first_moment, &format!("hc_{label}"));
+        }
+        out
+    }
+
+    /// The gravity vector `g(q)`: Newton–Euler of the rigid bodies at rest.
+    pub fn gravity_vector(&mut self) -> Vec<ExprId> {
+        self.at_rest(true)
+    }
+
+    /// The bias forces `C(q, q̇) q̇ + g(q)`: Newton–Euler of the rigid bodies at `q̈ = 0`.
+    pub fn bias_forces(&mut self) -> Vec<ExprId> {
+        self.at_rest(false)
+    }
+
+    /// Rigid-body Newton–Euler with `q̈ = 0`, and also `q̇ = 0` when `still`.
+    fn at_rest(&mut self, still: bool) -> Vec<ExprId> {
+        let zeros = vec![self.g.zero(); self.q.len()];
+        let qdd = std::mem::replace(&mut self.qdd, zeros.clone());
+        let qd = if still {
+            Some(std::mem::replace(&mut self.qd, zeros))
+        } else {
+            None
+        };
+        let out = self.newton_euler(&[]);
+        self.qdd = qdd;
+        if let Some(qd) = qd {
+            self.qd = qd;
+        }
+        out
+    }
+
+    /// The Coriolis matrix from the Christoffel symbols of the first kind, rows in
+    /// coordinate order.
+    ///
+    /// `C_ij = Σ_k ½(∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k = ½ Ṁ_ij + ½ A_ij` with the
+    /// momentum `p = M q̇` and `A_ij = ∂p_i/∂q_j − ∂p_j/∂q_i`: `Ṁ` is symmetric and `A`
+    /// skew, so each is built for one triangle only, and `Ṁ − 2C = −A` is skew by
+    /// construction.
+    pub fn coriolis_matrix(&mut self) -> Vec<Vec<ExprId>> {
+        let m = self.mass_matrix();
+        let n = m.len();
+        let q = self.q_vars();
+        let seeds: HashMap<_, _> = q.iter().copied().zip(self.qd.iter().copied()).collect();
+        let upper: Vec<ExprId> = (0..n).flat_map(|i| m[i][i..].to_vec()).collect();
+        let dm = self.g.directional_all(&upper, &seeds);
+        let p: Vec<ExprId> = (0..n)
+            .map(|i| {
+                let terms: Vec<ExprId> = (0..n).map(|k| self.g.mul(m[i][k], self.qd[k])).collect();
+                self.g.sum(terms)
+            })
+            .collect();
+        // dp[j][i] = ∂p_i/∂q_j
+        let dp: Vec<Vec<ExprId>> = q
+            .iter()
+            .map(|&v| {
+                let one = self.g.one();
+                self.g.directional_all(&p, &HashMap::from([(v, one)]))
+            })
+            .collect();
+        let zero = self.g.zero();
+        let mut c = vec![vec![zero; n]; n];
+        let mut at = 0;
+        for i in 0..n {
+            for j in i..n {
+                let half_dm = self.g.scale(0.5, dm[at]);
+                at += 1;
+                if i == j {
+                    c[i][i] = half_dm;
+                    continue;
+                }
+                let a = self.g.sub(dp[j][i], dp[i][j]);
+                let half_a = self.g.scale(0.5, a);
+                c[i][j] = self.g.add(half_dm, half_a);
+                c[j][i] = self.g.sub(half_dm, half_a);
+            }
+        }
+        c
+    }
+}
+
+/// A composite in its node's frame, moved to the parent node's frame (`r_mat`: node →
+/// parent rotation, `r`: node origin in the parent frame) and taken about the parent's
+/// origin: `h' = R h + m r`, `I' = R I Rᵀ + 2 (r·Rh) E − (Rh rᵀ + r (Rh)ᵀ) + m (|r|² E − r rᵀ)`.
+fn shift(g: &mut Graph, c: &Composite, r_mat: &M3, r: V3) -> Composite {
+    let rh = spatial::mv(g, r_mat, c.first_moment);
+    let mr = spatial::vscale(g, c.mass, r);
+    let first_moment = spatial::vadd(g, rh, mr);
+    let a = spatial::mm(g, r_mat, &c.inertia);
+    let r_rh = spatial::dot(g, r, rh);
+    let two_r_rh = g.scale(2.0, r_rh);
+    let r2 = spatial::dot(g, r, r);
+    let zero = g.zero();
+    let mut inertia = [[zero; 3]; 3];
+    for i in 0..3 {
+        for j in i..3 {
+            let rot: Vec<ExprId> = (0..3).map(|l| g.mul(a[i][l], r_mat[j][l])).collect();
+            let mut e = g.sum(rot);
+            let x = g.mul(rh[i], r[j]);
+            let y = g.mul(r[i], rh[j]);
+            let xy = g.add(x, y);
+            e = g.sub(e, xy);
+            let rr = g.mul(r[i], r[j]);
+            let mut shifted = g.neg(rr);
+            if i == j {
+                e = g.add(e, two_r_rh);
+                shifted = g.add(shifted, r2);
+            }
+            let shifted = g.scale(c.mass, shifted);
+            e = g.add(e, shifted);
+            inertia[i][j] = e;
+            inertia[j][i] = e;
+        }
+    }
+    Composite {
+        mass: c.mass,
+        first_moment,
+        inertia,
+    }
+}
