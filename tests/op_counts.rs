@@ -119,3 +119,34 @@ fn puma560_rigid_body_dynamics_within_600_operations() {
         "the PUMA 560's rigid-body dynamics has {rb} arithmetic operations, more than 600"
     );
 }
+
+#[test]
+fn puma560_equation_of_motion_operation_counts() {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml"),
+    )
+    .unwrap();
+    let c = kidym::compiler::compile("puma560.toml", &text).unwrap();
+    let op = |f: &str| c.function(f).unwrap().op_count();
+    let rb = op("rigid_body_dynamics").arithmetic();
+    for f in [
+        "mass_matrix",
+        "gravity_vector",
+        "bias_forces",
+        "coriolis_matrix",
+        "forward_dynamics",
+    ] {
+        eprintln!("puma560: {f} {}", op(f));
+    }
+    // CRBA's composites and one 6-vector per ancestor: a small multiple of one Newton–Euler
+    // pass, not one pass per column
+    let mm = op("mass_matrix").arithmetic();
+    assert!(mm <= 2 * rb, "mass_matrix {mm}, rigid_body_dynamics {rb}");
+    assert!(op("gravity_vector").arithmetic() <= rb);
+    assert!(op("bias_forces").arithmetic() <= rb);
+    // one division per pivot (a constant pivot folds to a constant reciprocal)
+    assert!(
+        op("forward_dynamics").div <= 6,
+        "more than one division per pivot"
+    );
+}

@@ -33,9 +33,13 @@ impl Mechanics<'_> {
             .map(|k| self.g.sub(self.tau[coord[k]], h[coord[k]]))
             .collect();
         let g = &mut self.g;
+        // one division per pivot: the row and the solve multiply by its reciprocal
+        let one = g.one();
+        let mut inv_d = vec![one; n];
         for k in (0..n).rev() {
+            inv_d[k] = g.div(one, a[k][k]);
             for i in (0..k).rev() {
-                let l = g.div(a[k][i], a[k][k]);
+                let l = g.mul(a[k][i], inv_d[k]);
                 let row_k: Vec<ExprId> = a[k][..=i].to_vec();
                 for (j, &akj) in row_k.iter().enumerate() {
                     let p = g.mul(l, akj);
@@ -52,7 +56,7 @@ impl Mechanics<'_> {
             z[i] = g.sub(z[i], s);
         }
         // D y = z, then L x = y, from the root
-        let mut x: Vec<ExprId> = (0..n).map(|k| g.div(z[k], a[k][k])).collect();
+        let mut x: Vec<ExprId> = (0..n).map(|k| g.mul(z[k], inv_d[k])).collect();
         for k in 0..n {
             let terms: Vec<ExprId> = (0..k).map(|i| g.mul(a[k][i], x[i])).collect();
             let s = g.sum(terms);
