@@ -540,3 +540,80 @@ fn a_closed_output_ends_the_run_quietly() {
         );
     }
 }
+
+#[test]
+fn dynamics_outputs_mass_matrix_and_forward_dynamics() {
+    let mut rng = Rng::new(11);
+    let q_names: Vec<String> = (1..=6).map(|i| format!("q{i}")).collect();
+    let v_names: Vec<String> = (1..=6).map(|i| format!("q{i}_v")).collect();
+    let drives: Vec<String> = (1..=6).map(|i| format!("M{i}")).collect();
+    let mut text = [q_names.clone(), v_names, drives].concat().join(",") + "\n";
+    let mut states = Vec::new();
+    for _ in 0..20 {
+        let (_, q, qd, _) = random_state(&mut rng, 6);
+        let tau: Vec<f64> = (0..6).map(|_| rng.range(-20.0, 20.0)).collect();
+        let cells: Vec<String> = [&q, &qd, &tau]
+            .iter()
+            .flat_map(|v| v.iter().map(|x| format!("{x:?}")))
+            .collect();
+        text += &(cells.join(",") + "\n");
+        states.push((q, qd, tau));
+    }
+    let path = temp_csv("forward.csv", &text);
+    let p = path.to_str().unwrap();
+    let mass = kidym_ok(&[
+        "dynamics",
+        "models/puma560.toml",
+        "--states",
+        p,
+        "--output",
+        "mass-matrix",
+    ]);
+    let mut lines = mass.lines();
+    assert!(lines.next().unwrap().starts_with("M_q1_q1,M_q1_q2,"));
+    for (line, (q, _, _)) in lines.zip(&states) {
+        let want = puma560::mass_matrix(&q[..].try_into().unwrap());
+        let got: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        let want: Vec<f64> = want.iter().flatten().copied().collect();
+        assert_eq!(got, want);
+    }
+    let fwd = kidym_ok(&[
+        "dynamics",
+        "models/puma560.toml",
+        "--states",
+        p,
+        "--output",
+        "forward",
+    ]);
+    let mut lines = fwd.lines();
+    assert_eq!(lines.next(), Some("q1_a,q2_a,q3_a,q4_a,q5_a,q6_a"));
+    for (line, (q, qd, tau)) in lines.zip(&states) {
+        let qdd: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        let back = puma560::inverse_dynamics(
+            0.0,
+            &q[..].try_into().unwrap(),
+            &qd[..].try_into().unwrap(),
+            &qdd[..].try_into().unwrap(),
+        );
+        assert!(common::rel_err(&back, tau) < 1e-12, "{back:?} {tau:?}");
+    }
+    // the drive columns are what forward dynamics needs besides the state
+    let path = temp_csv(
+        "no_drives.csv",
+        "q1,q2,q3,q4,q5,q6,q1_v,q2_v,q3_v,q4_v,q5_v,q6_v\n0,0,0,0,0,0,0,0,0,0,0,0\n",
+    );
+    let o = kidym(&[
+        "dynamics",
+        "models/puma560.toml",
+        "--states",
+        path.to_str().unwrap(),
+        "--output",
+        "forward",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("`M1`") && err.contains("one column per drive"),
+        "{err}"
+    );
+}

@@ -77,14 +77,19 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         configurations: Option<Vec<String>>,
     },
-    /// Inverse dynamics: the drive values for each state of a CSV file.
+    /// Dynamics for each state of a CSV file: by default inverse dynamics (the drive
+    /// values); with --output the mass matrix, gravity or bias vector, or forward dynamics.
     Dynamics {
         /// The model file (.toml).
         model: PathBuf,
-        /// CSV with columns <q>, <q>_v, <q>_a for every coordinate (and `t` if the model's
-        /// given forces depend on time).
+        /// CSV with the columns the output needs: <q> (every output), <q>_v (inverse, bias,
+        /// forward), <q>_a (inverse), <drive> (forward: the drive values), and `t` if the
+        /// model's given forces depend on time (inverse, forward).
         #[arg(long)]
         states: PathBuf,
+        /// What to print per state.
+        #[arg(long, value_enum, default_value = "inverse")]
+        output: states::Output,
     },
 }
 
@@ -101,7 +106,11 @@ fn main() -> ExitCode {
             states,
             body,
         } => states::fk(&model, &states, body.as_deref()),
-        Command::Dynamics { model, states } => states::dynamics(&model, &states),
+        Command::Dynamics {
+            model,
+            states,
+            output,
+        } => states::dynamics(&model, &states, output),
         Command::Ik { model, poses } => ik::ik(&model, &poses),
         Command::Run {
             model,

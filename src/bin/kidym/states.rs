@@ -154,46 +154,109 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
     Ok(out)
 }
 
+/// What `kidym dynamics` prints per state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Output {
+    /// Inverse dynamics: the drive values, one column per drive (`inverse_dynamics`).
+    Inverse,
+    /// The mass matrix row by row, columns `M_<qi>_<qj>` (`mass_matrix`).
+    MassMatrix,
+    /// The gravity vector, one column per drive (`gravity_vector`).
+    Gravity,
+    /// The bias forces (Coriolis, centrifugal, gravity), one column per drive
+    /// (`bias_forces`).
+    Bias,
+    /// Forward dynamics: the accelerations `<q>_a` from the drive values in the `<drive>`
+    /// columns (`forward_dynamics`).
+    Forward,
+}
+
+impl Output {
+    fn function(self) -> &'static str {
+        match self {
+            Output::Inverse => "inverse_dynamics",
+            Output::MassMatrix => "mass_matrix",
+            Output::Gravity => "gravity_vector",
+            Output::Bias => "bias_forces",
+            Output::Forward => "forward_dynamics",
+        }
+    }
+}
+
+/// Whether a function's program reads its first input (`t`, when time comes first).
+fn reads_time(f: &kidym::compiler::Function) -> bool {
+    use kidym::compiler::sym::Arg;
+    if f.args().first() != Some(&ArgGroup::Time) {
+        return false;
+    }
+    let is_t = |a: &Arg| matches!(a, Arg::Input(0));
+    f.program.instrs.iter().any(|i| is_t(&i.a) || is_t(&i.b)) || f.program.outputs.iter().any(is_t)
+}
+
 /// `kidym dynamics`.
-pub fn dynamics(model: &Path, states: &Path) -> Result<String, Failure> {
+pub fn dynamics(model: &Path, states: &Path, output: Output) -> Result<String, Failure> {
     let c = load(model)?;
     let dof = c.model.dof();
     let f = c
-        .function("inverse_dynamics")
-        .ok_or_else(|| Failure("error: no inverse dynamics".into()))?;
-    let t_index = f.args().iter().position(|a| *a == ArgGroup::Time);
-    let uses_time = f.program.instrs.iter().any(|i| {
-        [i.a, i.b]
-            .iter()
-            .any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0))
-    }) || f
-        .program
-        .outputs
-        .iter()
-        .any(|a| matches!(a, kidym::compiler::sym::Arg::Input(0)) && t_index == Some(0));
-    let mut columns = names(&c, "");
-    columns.extend(names(&c, "_v"));
-    columns.extend(names(&c, "_a"));
+        .function(output.function())
+        .ok_or_else(|| Failure(format!("error: no `{}`", output.function())))?;
+    let uses_time = reads_time(f);
+    let args = f.args();
+    let drives: Vec<String> = c.model.drives.iter().map(|d| d.name.clone()).collect();
+    // t last, so the columns a message lists keep the coordinates' order first
+    let mut columns = Vec::new();
+    for a in args {
+        match a {
+            ArgGroup::Coordinates => columns.extend(names(&c, "")),
+            ArgGroup::Rates => columns.extend(names(&c, "_v")),
+            ArgGroup::Accelerations => columns.extend(names(&c, "_a")),
+            ArgGroup::Drives => columns.extend(drives.iter().cloned()),
+            _ => {}
+        }
+    }
     if uses_time {
         columns.push("t".into());
     }
-    let s = read_states(states, &columns)?;
-    let header: Vec<&str> = c.model.drives.iter().map(|d| d.name.as_str()).collect();
+    let help = if args.contains(&ArgGroup::Drives) {
+        "give one column per coordinate named after it, <name>_v for its rate, and one column per drive named after the drive for its value"
+    } else {
+        STATES_HELP
+    };
+    let s = read_columns(states, &columns, help)?;
+    let header: Vec<String> = match output {
+        Output::Inverse | Output::Gravity | Output::Bias => drives,
+        Output::Forward => names(&c, "_a"),
+        Output::MassMatrix => {
+            let q = names(&c, "");
+            (q.iter())
+                .flat_map(|a| q.iter().map(move |b| format!("M_{a}_{b}")))
+                .collect()
+        }
+    };
     let mut out = header.join(",") + "\n";
+    let name = output.function();
     let interp = Interpreted::new(c);
-    let mut tau = vec![0.0; dof];
     for (r, row) in s.rows.iter().enumerate() {
-        let t = if uses_time { row[3 * dof] } else { 0.0 };
-        kidym::runtime::Model::inverse_dynamics(
-            &interp,
-            t,
-            &row[..dof],
-            &row[dof..2 * dof],
-            &row[2 * dof..3 * dof],
-            &mut tau,
+        let t = [if uses_time { row[row.len() - 1] } else { 0.0 }];
+        let mut groups: Vec<&[f64]> = Vec::new();
+        let mut at = 0;
+        for a in args {
+            if *a == ArgGroup::Time {
+                groups.push(&t);
+            } else {
+                groups.push(&row[at..at + dof]);
+                at += dof;
+            }
+        }
+        let values = interp.call(name, &groups).unwrap_or_default();
+        finite(&values, r + 2)?;
+        out.push_str(
+            &values
+                .iter()
+                .map(|&v| number(v))
+                .collect::<Vec<_>>()
+                .join(","),
         );
-        finite(&tau, r + 2)?;
-        out.push_str(&tau.iter().map(|&v| number(v)).collect::<Vec<_>>().join(","));
         out.push('\n');
     }
     Ok(out)
