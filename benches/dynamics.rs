@@ -1,4 +1,5 @@
-//! Inverse dynamics of the PUMA 560, in one run: the code `kidym::model!` generates, the
+//! Inverse dynamics of the PUMA 560 (and its mass matrix, bias forces and forward
+//! dynamics, generated), in one run: the code `kidym::model!` generates, the
 //! interpreter running the same instruction list, the independent numeric reference
 //! (`kidym::compiler::reference`), and the `dynibo` crate (numeric recursive Newton–Euler on
 //! the URDF twin `benches/puma560.urdf`); and the work the proc macro does per model file.
@@ -240,10 +241,48 @@ fn expand(c: &mut Criterion) {
     group.finish();
 }
 
+/// The equation-of-motion functions of the PUMA 560 (with its rotors): mass matrix and
+/// forward dynamics (τ: the drive values of each state plus a constant offset).
+fn equation_of_motion(c: &mut Criterion) {
+    let states = states();
+    let taus: Vec<[f64; 6]> = states
+        .iter()
+        .map(|s| puma560::inverse_dynamics(0.0, &s.q, &s.qd, &s.qdd).map(|x| x + 1.0))
+        .collect();
+    let mut group = c.benchmark_group("puma560_equation_of_motion");
+    let mut i = 0;
+    group.bench_function("mass_matrix", |b| {
+        b.iter(|| {
+            let s = &states[i % N];
+            i += 1;
+            puma560::mass_matrix(black_box(&s.q))
+        })
+    });
+    let mut i = 0;
+    group.bench_function("forward_dynamics", |b| {
+        b.iter(|| {
+            let s = &states[i % N];
+            let tau = &taus[i % N];
+            i += 1;
+            puma560::forward_dynamics(0.0, black_box(&s.q), black_box(&s.qd), black_box(tau))
+        })
+    });
+    let mut i = 0;
+    group.bench_function("bias_forces", |b| {
+        b.iter(|| {
+            let s = &states[i % N];
+            i += 1;
+            puma560::bias_forces(black_box(&s.q), black_box(&s.qd))
+        })
+    });
+    group.finish();
+}
+
 criterion_group!(
     benches,
     rigid_body_dynamics,
     inverse_dynamics,
+    equation_of_motion,
     parts,
     expand
 );

@@ -1,6 +1,8 @@
 //! The mass matrix, gravity and bias vectors, Coriolis matrix and forward dynamics against
 //! the inverse dynamics and energies they must agree with, on random states of the shipped
 //! models (generated code) and of random tree models (interpreter).
+// matrix identities read as index arithmetic (M[i][j] against M[j][i])
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 
