@@ -253,3 +253,125 @@ fn generated_functions_have_the_documented_signatures() {
     assert!(rel_err(&cq, &b) < 1e-12);
     assert!(m[0][0] > 0.0 && m[1][2] == m[2][1]);
 }
+
+#[test]
+fn agrees_with_the_numeric_reference() {
+    // kidym::compiler::reference: numeric Newton–Euler on nalgebra, independent of the
+    // symbolic derivation
+    for (name, text) in [
+        ("models/puma560.toml", None),
+        ("models/welder.toml", None),
+        ("tree", Some(random_tree_model(201))),
+    ] {
+        let text = text.unwrap_or_else(|| {
+            let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(name);
+            std::fs::read_to_string(p).unwrap()
+        });
+        let compiled = kidym::compiler::compile(name, &text).unwrap();
+        let reference = kidym::compiler::reference::Reference::new(&compiled.model);
+        let f = Fns::new(name, &text);
+        let n = f.n;
+        let mut rng = Rng::new(99);
+        let mut worst = 0.0_f64;
+        for _ in 0..50 {
+            let (t, q, qd, _) = random_state(&mut rng, n);
+            let zero = vec![0.0; n];
+            let m = f.mass(&q);
+            let b0 = reference.rigid_body_dynamics(&q, &zero, &zero);
+            for j in 0..n {
+                let mut e = zero.clone();
+                e[j] = 1.0;
+                let col = reference.rigid_body_dynamics(&q, &zero, &e);
+                let want: Vec<f64> = (0..n)
+                    .map(|i| col[i] - b0[i] + if i == j { f.rotor[i] } else { 0.0 })
+                    .collect();
+                let got: Vec<f64> = (0..n).map(|i| m[i][j]).collect();
+                worst = worst.max(rel_err(&got, &want));
+            }
+            let b = f.call("bias_forces", &[&q, &qd]);
+            worst = worst.max(rel_err(&b, &reference.rigid_body_dynamics(&q, &qd, &zero)));
+            worst = worst.max(rel_err(&f.call("gravity_vector", &[&q]), &b0));
+            let tau: Vec<f64> = (0..n).map(|_| rng.range(-30.0, 30.0)).collect();
+            let acc = f.call("forward_dynamics", &[&[t], &q, &qd, &tau]);
+            worst = worst.max(rel_err(&reference.inverse_dynamics(t, &q, &qd, &acc), &tau));
+        }
+        eprintln!("{name}: against the numeric reference {worst:.2e}");
+        assert!(worst < 1e-12, "{name}: {worst:e}");
+    }
+}
+
+/// The PUMA 560 without its rotors, a damper on every joint, falling from rest with the
+/// drives off: kinetic + potential energy + dissipated work stays constant, the drift
+/// shrinking with the step as RK4's fourth order.
+#[test]
+fn falling_puma_keeps_the_energy_balance() {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/puma560.toml");
+    let text = std::fs::read_to_string(p).unwrap();
+    let mut blocks: Vec<String> = Vec::new();
+    for part in text.split("\n[") {
+        let part = if blocks.is_empty() {
+            part.to_string()
+        } else {
+            format!("[{part}")
+        };
+        if !part.contains("kind = \"rotor\"") {
+            blocks.push(part);
+        }
+    }
+    let mut text = blocks.join("\n");
+    // damping rates of about 2/s: the wrist's small inertias with the shoulder's damper
+    // would make the system stiff for the explicit integrator
+    let start = [0.1, -0.6, 0.4, 0.3, 0.8, -0.2];
+    let rigid = Fns::new("puma_rigid", &text).mass(&start);
+    for i in 1..=6 {
+        let c = 2.0 * rigid[i - 1][i - 1];
+        text += &format!(
+            "\n[[element]]\nkind = \"damper\"\ncoordinate = \"q{i}\"\ncoefficient = {c:?}\n"
+        );
+    }
+    let f = Fns::new("puma_dampers", &text);
+    assert!(f.rotor.iter().all(|&r| r == 0.0));
+    let n = f.n;
+    // state: q, q̇, dissipated work
+    let deriv = |s: &[f64]| -> Vec<f64> {
+        let (q, qd) = (&s[..n], &s[n..2 * n]);
+        let acc = f.call("forward_dynamics", &[&[0.0], q, qd, &vec![0.0; n]]);
+        let p = f.call("dissipated_power", &[q, qd])[0];
+        [qd.to_vec(), acc, vec![p]].concat()
+    };
+    let energy = |s: &[f64]| {
+        let (q, qd) = (&s[..n], &s[n..2 * n]);
+        f.call("kinetic_energy", &[q, qd])[0] + f.call("potential_energy", &[q])[0] + s[2 * n]
+    };
+    let drift = |h: f64| -> f64 {
+        let mut s = [
+            vec![0.1, -0.6, 0.4, 0.3, 0.8, -0.2],
+            vec![0.0; n],
+            vec![0.0],
+        ]
+        .concat();
+        let e0 = energy(&s);
+        let mut worst = 0.0_f64;
+        for _ in 0..(1.0 / h).round() as usize {
+            let k1 = deriv(&s);
+            let at = |k: &[f64], c: f64| -> Vec<f64> {
+                s.iter().zip(k).map(|(x, d)| x + c * h * d).collect()
+            };
+            let k2 = deriv(&at(&k1, 0.5));
+            let k3 = deriv(&at(&k2, 0.5));
+            let k4 = deriv(&at(&k3, 1.0));
+            for i in 0..s.len() {
+                s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            worst = worst.max((energy(&s) - e0).abs());
+        }
+        let ke = f.call("kinetic_energy", &[&s[..n], &s[n..2 * n]])[0];
+        assert!(ke > 0.1, "the arm falls: kinetic energy {ke} J after 1 s");
+        worst
+    };
+    let (coarse, fine) = (drift(4e-3), drift(2e-3));
+    eprintln!("energy drift over 1 s: {coarse:.2e} J (h = 4 ms), {fine:.2e} J (h = 2 ms)");
+    assert!(fine < 1e-6, "energy drift {fine:e} J");
+    // fourth order: halving the step divides the drift by about 16
+    assert!(coarse / fine > 10.0, "drift ratio {}", coarse / fine);
+}
