@@ -134,11 +134,29 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
             Presence::PerMotion => {}
         }
     }
+    not_finite(&functions)?;
     Ok(Derived {
         functions,
         ik: ik.map(|p| p.ik),
         constants,
     })
+}
+
+/// Refuses functions whose constants fold to infinity or NaN (there is no code for them,
+/// and their values would be meaningless), naming them.
+fn not_finite(functions: &[Function]) -> Result<(), Vec<Diagnostic>> {
+    let bad: Vec<(&str, f64)> = (functions.iter())
+        .filter_map(|f| Some((f.name.as_str(), f.program.non_finite_constant()?)))
+        .collect();
+    let Some(&(_, value)) = bad.first() else {
+        return Ok(());
+    };
+    let names: Vec<String> = bad.iter().map(|(n, _)| format!("`{n}`")).collect();
+    Err(vec![Diagnostic::whole_file(format!(
+        "the model's numbers fold to a value that is not finite ({value}) in {}",
+        names.join(", ")
+    ))
+    .help("a number of the model is too large for f64 once multiplied out (a mass, an inertia or a length near 1e308), or a constant expression divides by zero or takes sqrt, ln, acos or asin outside its domain; give values of physical size")])
 }
 
 /// The program of a mechanics entry.

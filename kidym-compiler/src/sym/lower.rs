@@ -81,6 +81,21 @@ pub struct Program {
     pub slot_names: Vec<Option<String>>,
 }
 
+impl Program {
+    /// The first constant operand or output that is not a finite number, if any: a model
+    /// whose numbers fold to infinity or NaN (a product beyond `f64`, a constant division
+    /// by zero) has no code to generate.
+    pub fn non_finite_constant(&self) -> Option<f64> {
+        let operands = self.instrs.iter().flat_map(|i| [i.a, i.b, i.c]);
+        operands
+            .chain(self.outputs.iter().copied())
+            .find_map(|a| match a {
+                Arg::Const(c) if !c.is_finite() => Some(c),
+                _ => None,
+            })
+    }
+}
+
 /// An output depends on a variable that is not an input of the program.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct MissingInput(pub String);
