@@ -142,10 +142,13 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
     })
 }
 
-/// Refuses functions whose constants fold to infinity or NaN (there is no code for them,
-/// and their values would be meaningless), naming them.
+/// Refuses functions whose constants fold to infinity or NaN (their values would be
+/// meaningless), naming them. Forward dynamics is exempt: a model with a joint that moves
+/// no mass has a singular mass matrix, so its forward dynamics is undefined (non-finite
+/// at run time, as documented) while everything else about the model is fine.
 fn not_finite(functions: &[Function]) -> Result<(), Vec<Diagnostic>> {
     let bad: Vec<(&str, f64)> = (functions.iter())
+        .filter(|f| f.entry.kind != Kind::ForwardDynamics)
         .filter_map(|f| Some((f.name.as_str(), f.program.non_finite_constant()?)))
         .collect();
     let Some(&(_, value)) = bad.first() else {

@@ -120,6 +120,16 @@ fn instr(i: &crate::sym::Instr, names: &Names) -> TokenStream {
 
 /// A float literal in its shortest round-trip form (always with a `.` or an exponent).
 pub(crate) fn float(c: f64) -> TokenStream {
+    // forward dynamics of a model with a joint that moves no mass divides by a zero pivot
+    if c.is_nan() {
+        return quote!(f64::NAN);
+    } else if c.is_infinite() {
+        return if c > 0.0 {
+            quote!(f64::INFINITY)
+        } else {
+            quote!(f64::NEG_INFINITY)
+        };
+    }
     let text = format!("{c:?}");
     let lit: Literal = text.parse().unwrap_or_else(|_| Literal::f64_unsuffixed(c));
     quote!(#lit)
