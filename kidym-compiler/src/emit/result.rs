@@ -20,19 +20,10 @@ pub(super) fn result(
     match shape {
         Shape::Scalar => (quote!(S), quote!(#(#outs)*)),
         Shape::PerCoordinate => (quote!([S; #dof]), quote!([#(#outs),*])),
-        Shape::Pose => {
-            let (p, q) = outs.split_at(3.min(outs.len()));
-            (
-                quote!(#runtime::Pose<S>),
-                quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] }),
-            )
-        }
+        Shape::Pose => (quote!(#runtime::Pose<S>), pose(runtime, outs)),
         Shape::PosePerBody => {
             let n = dims.bodies;
-            let items = outs.chunks(7).map(|c| {
-                let (p, q) = (&c[..3], &c[3..]);
-                quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] })
-            });
+            let items = outs.chunks(7).map(|c| pose(runtime, c));
             let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Pose<S>; #n]), quote!([#(#items),*]))
         }
@@ -51,14 +42,8 @@ pub(super) fn result(
             let n = Literal::usize_unsuffixed(n);
             (quote!([#runtime::Twist<S>; #n]), quote!([#(#items),*]))
         }
-        Shape::Jacobian => {
-            let rows = outs.chunks(dims.dof.max(1)).map(|c| quote!([#(#c),*]));
-            (quote!([[S; #dof]; 6]), quote!([#(#rows),*]))
-        }
-        Shape::Matrix => {
-            let rows = outs.chunks(dims.dof.max(1)).map(|c| quote!([#(#c),*]));
-            (quote!([[S; #dof]; #dof]), quote!([#(#rows),*]))
-        }
+        Shape::Jacobian => (quote!([[S; #dof]; 6]), rows(outs, dims.dof)),
+        Shape::Matrix => (quote!([[S; #dof]; #dof]), rows(outs, dims.dof)),
         Shape::Ik if !refine => {
             let finish = ik_finish(runtime, outs, &quote!(hint), Refine::No);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
@@ -82,10 +67,10 @@ pub(super) fn result(
             )
         }
         Shape::MotionPose => {
-            let (p, o) = outs.split_at(3);
+            let pose = pose(runtime, outs);
             (
                 quote!(Result<#runtime::Pose<S>, #runtime::ik::IkError>),
-                quote!(Ok(#runtime::Pose { position: [#(#p),*], orientation: [#(#o),*] })),
+                quote!(Ok(#pose)),
             )
         }
         Shape::MotionPoints => {
@@ -103,6 +88,18 @@ pub(super) fn result(
             )
         }
     }
+}
+
+/// A `Pose` literal of seven outputs: position, then orientation.
+fn pose(runtime: &TokenStream, outs: &[TokenStream]) -> TokenStream {
+    let (p, q) = outs.split_at(3.min(outs.len()));
+    quote!(#runtime::Pose { position: [#(#p),*], orientation: [#(#q),*] })
+}
+
+/// `[[..], ..]`: the outputs as rows of `len` numbers each.
+fn rows(outs: &[TokenStream], len: usize) -> TokenStream {
+    let rows = outs.chunks(len.max(1)).map(|c| quote!([#(#c),*]));
+    quote!([#(#rows),*])
 }
 
 /// A struct literal `path { field: [..], .. }` of a program's outputs, in the order and
