@@ -67,6 +67,12 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
         (Ok(ik), Ok(motions)) => (ik, motions),
     };
     let constants = Constants::new(model, ik.as_ref().map(|p| &p.ik));
+    // the programs move into their functions; the IK's constants stay
+    let (ik, mut ik_programs) = match ik {
+        Some(p) => (Some(p.ik), Some((p.configurations, Some(p.all), p.points))),
+        None => (None, None),
+    };
+    let mut motions = motions.into_iter();
     let tool = constants.tool;
     let tool_name = model
         .bodies
@@ -88,35 +94,40 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
                 functions.push(function(entry.name.to_string(), doc, program));
             }
             Presence::WithIk | Presence::WithIkPoints => {
-                let Some(p) = &ik else { continue };
+                let (Some(ik), Some((configurations, all, points))) = (&ik, &mut ik_programs)
+                else {
+                    continue;
+                };
                 match entry.kind {
                     Kind::Ik => {
-                        for (c, program) in p.ik.names.iter().zip(&p.configurations) {
+                        let programs = std::mem::take(configurations);
+                        for (c, program) in ik.names.iter().zip(programs) {
                             let doc = fill(entry.doc, c);
-                            functions.push(function(entry.name_for(c), doc, program.clone()));
+                            functions.push(function(entry.name_for(c), doc, program));
                         }
                     }
                     Kind::IkAll => {
+                        let Some(program) = all.take() else { continue };
                         let doc = fill(entry.doc, "");
-                        functions.push(function(entry.name.into(), doc, p.all.clone()));
+                        functions.push(function(entry.name.into(), doc, program));
                     }
                     Kind::ToolPoseFromPoints => {
                         let (Some(program), Some(pts)) =
-                            (&p.points, model.ik.as_ref().and_then(|s| s.points))
+                            (points.take(), model.ik.as_ref().and_then(|s| s.points))
                         else {
                             continue;
                         };
                         let names: Vec<&str> =
                             pts.iter().map(|&i| model.points[i].name.as_str()).collect();
                         let doc = fill(entry.doc, "").replace("{points}", &names.join(", "));
-                        functions.push(function(entry.name.into(), doc, program.clone()));
+                        functions.push(function(entry.name.into(), doc, program));
                     }
                     _ => unreachable!("{:?} is not an IK function", entry.kind),
                 }
             }
             // both kinds of motion at the first of their entries, in the model's order
             Presence::PerMotion if entry.kind == Kind::PoseMotion => {
-                for (motion, program) in model.motions.iter().zip(&motions) {
+                for (motion, program) in model.motions.iter().zip(motions.by_ref()) {
                     let entry = table::entry(match motion.law {
                         MotionLaw::Pose(_) => Kind::PoseMotion,
                         MotionLaw::Points(_) => Kind::PointsMotion,
@@ -127,7 +138,7 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
                         entry,
                         name: entry.name_for(&motion.name),
                         doc,
-                        program: program.clone(),
+                        program,
                     });
                 }
             }
@@ -137,7 +148,7 @@ pub fn derive(model: &Model) -> Result<Derived, Vec<Diagnostic>> {
     not_finite(&functions)?;
     Ok(Derived {
         functions,
-        ik: ik.map(|p| p.ik),
+        ik,
         constants,
     })
 }
