@@ -1,7 +1,7 @@
 //! The one pass over time that follows every configuration side by side.
 
 use crate::singular::{self, Sides};
-use crate::track::{Context, DOF, Solution, Track};
+use crate::track::{Context, DOF, Limits, Solution, Track};
 use crate::{Comparison, Configuration, Criterion, Options, Reason, select};
 use kidym_runtime::ik::{Boundary, IkError};
 use kidym_runtime::motion::ToolMotion;
@@ -73,16 +73,20 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
     let n = options.samples();
     let duration = motion.duration();
     let motors: [Option<Motor>; DOF] = core::array::from_fn(|i| model.motor(i));
+    let ranges = core::array::from_fn(|i| model.range(i));
+    let max_rates = core::array::from_fn(|i| model.max_rate(i));
+    let bounds = core::array::from_fn(|i| model.drive_bound(i));
     let cx = Context {
         n,
         h: duration / (n - 1) as f64,
         twins: (0..count).map(|c| model.wrist_twin(c)).collect(),
-        ranges: core::array::from_fn(|i| model.range(i)),
-        max_rates: core::array::from_fn(|i| model.max_rate(i)),
-        bounds: core::array::from_fn(|i| model.drive_bound(i)),
+        ranges,
+        max_rates,
+        bounds,
         motors: all_motors(&motors),
         keep: options.keep_samples,
         duration,
+        limits: Limits::new(&ranges, &max_rates, &bounds),
     };
     let starts = vec![[0.0; DOF]; followed.len()];
     let mut tracks = follow(model, motion, &cx, &followed, &starts, options.progress);

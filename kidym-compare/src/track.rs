@@ -42,6 +42,34 @@ pub(super) struct Context {
     pub(super) motors: Option<[Motor; DOF]>,
     pub(super) keep: bool,
     pub(super) duration: f64,
+    /// The same limits as plain numbers (±∞ where there is none), for the checks' fast path
+    pub(super) limits: Limits,
+}
+
+/// [`Context`]'s ranges, rate limits and drive bounds with ±∞ for "none": the checks of a
+/// sample that passes them all are then straight-line arithmetic without a branch per
+/// coordinate.
+pub(super) struct Limits {
+    lo: [f64; DOF],
+    hi: [f64; DOF],
+    rate: [f64; DOF],
+    drive: [f64; DOF],
+}
+
+impl Limits {
+    pub(super) fn new(
+        ranges: &[Option<(f64, f64)>; DOF],
+        max_rates: &[Option<f64>; DOF],
+        bounds: &[Option<f64>; DOF],
+    ) -> Limits {
+        let inf = f64::INFINITY;
+        Limits {
+            lo: ranges.map(|r| r.map_or(-inf, |r| r.0)),
+            hi: ranges.map(|r| r.map_or(inf, |r| r.1)),
+            rate: max_rates.map(|r| r.unwrap_or(inf)),
+            drive: bounds.map(|b| b.unwrap_or(inf)),
+        }
+    }
 }
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
@@ -297,6 +325,30 @@ impl Track {
         worst
     }
 
+    /// Whether sample `k`'s joints `q` pass every check of [`Track::check`]: all of them at
+    /// once, without a branch per coordinate (`false` may also mean a limit is NaN, which
+    /// `check` itself then judges).
+    #[inline]
+    fn passes(&self, cx: &Context, k: usize, q: &[Jet; DOF]) -> bool {
+        let l = &cx.limits;
+        // stays 0 unless some number is infinite or NaN
+        let mut non_finite = 0.0;
+        let mut ok = true;
+        for i in 0..DOF {
+            let x = q[i];
+            non_finite += x.v * 0.0 + x.d1 * 0.0 + x.d2 * 0.0;
+            ok &= (l.lo[i] <= x.v) & (x.v <= l.hi[i]) & (x.d1.abs() <= l.rate[i]);
+            if k > 0 {
+                let jump = (x.v - self.prev[i] - 0.5 * cx.h * (x.d1 + self.prev_rate[i])).abs();
+                let a = self.prev_acc[i];
+                let kink = (x.d1 - self.prev_rate[i] - 0.5 * cx.h * (x.d2 + a)).abs();
+                let explained = cx.h * x.d2.abs().max(a.abs());
+                ok &= (jump <= JUMP_TOLERANCE) & !((kink > explained) & (kink > KINK_TOLERANCE));
+            }
+        }
+        ok & (non_finite == 0.0)
+    }
+
     /// The checks of sample `k`'s joints `q` before the dynamics: finite, no jump, no kink,
     /// in range and within the rate limits.
     pub(super) fn check<M: ArmModel>(
@@ -306,6 +358,9 @@ impl Track {
         k: usize,
         q: &[Jet; DOF],
     ) -> Result<(), Reason> {
+        if self.passes(cx, k, q) {
+            return Ok(());
+        }
         let name = |i: usize| model.coordinate_name(i).to_string();
         if let Some(i) = q.iter().position(|x| !x.is_finite()) {
             return Err(Reason::NotFinite {
@@ -370,7 +425,9 @@ impl Track {
         let qv = q.map(|x| x.v);
         let qd = q.map(|x| x.d1);
         let qdd = q.map(|x| x.d2);
-        for (i, &value) in m.iter().enumerate() {
+        // all finite and within their bounds (NaN fails `<=`): one branch for the sample
+        let within = (0..DOF).fold(true, |ok, i| ok & (m[i].abs() <= cx.limits.drive[i]));
+        for (i, &value) in m.iter().enumerate().filter(|_| !within) {
             if !value.is_finite() {
                 return Err(Reason::NotFinite {
                     quantity: format!("drive value {}", model.drive_name(i)),
@@ -409,18 +466,20 @@ impl Track {
         let f = simpson_factor(k, cx.n);
         let s = &mut self.sums;
         let (mut drawn, mut absolute, mut electrical) = (0.0, 0.0, 0.0);
+        let p: [f64; DOF] = core::array::from_fn(|i| m[i] * qd[i]);
         for i in 0..DOF {
-            let p = m[i] * qd[i];
-            s.work[i] += f * p;
-            drawn += p.max(0.0);
-            absolute += p.abs();
-            if let Some(motors) = &cx.motors {
-                let mo = motors[i];
-                let current = m[i] / (mo.ratio * mo.torque_constant);
-                electrical += (p + mo.resistance * current * current).max(0.0);
-            }
+            s.work[i] += f * p[i];
+            drawn += p[i].max(0.0);
+            absolute += p[i].abs();
             s.peak_drive[i] = s.peak_drive[i].max(m[i].abs());
             s.peak_rate[i] = s.peak_rate[i].max(qd[i].abs());
+        }
+        if let Some(motors) = &cx.motors {
+            for i in 0..DOF {
+                let mo = motors[i];
+                let current = m[i] / (mo.ratio * mo.torque_constant);
+                electrical += (p[i] + mo.resistance * current * current).max(0.0);
+            }
         }
         s.drawn += f * drawn;
         s.absolute += f * absolute;
