@@ -3,8 +3,8 @@
 //! reports cells per second; the ratio of the two is the speed-up.
 //!
 //! Beside it, in the same run and on the same pools, the host's ceiling: 16 tasks of pure
-//! register arithmetic (no memory traffic, no allocation, no sharing; each about as long as
-//! a cell). Its 2-thread ratio is what "linear" can mean on this host at the time: Linux
+//! register arithmetic (no memory traffic, no allocation, no sharing; each about half as
+//! long as a cell). Its 2-thread ratio is what "linear" can mean on this host at the time: Linux
 //! shares the CPUs between sessions (autogroup), not threads, so a second thread gains only
 //! as much CPU as the other sessions leave idle. The sweep's speed-up over the ceiling's is
 //! the sweep's own efficiency.
@@ -37,7 +37,7 @@ fn spin(seed: u64, steps: u64) -> f64 {
     x.iter().sum()
 }
 
-/// Rounds of [`spin`] per task: about one cell's time.
+/// Rounds of [`spin`] per task: about half a cell's time.
 const SPIN_STEPS: u64 = 60_000;
 
 fn grid() -> Grid {
