@@ -334,8 +334,7 @@ impl Track {
         // stays 0 unless some number is infinite or NaN
         let mut non_finite = 0.0;
         let mut ok = true;
-        for i in 0..DOF {
-            let x = q[i];
+        for (i, x) in q.iter().enumerate() {
             non_finite += x.v * 0.0 + x.d1 * 0.0 + x.d2 * 0.0;
             ok &= (l.lo[i] <= x.v) & (x.v <= l.hi[i]) & (x.d1.abs() <= l.rate[i]);
             if k > 0 {
