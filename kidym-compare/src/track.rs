@@ -360,6 +360,17 @@ impl Track {
         if self.passes(cx, k, q) {
             return Ok(());
         }
+        self.check_each(model, cx, k, q)
+    }
+
+    /// [`Track::check`] one check after the other: which fails first, and by how much.
+    fn check_each<M: ArmModel>(
+        &self,
+        model: &M,
+        cx: &Context,
+        k: usize,
+        q: &[Jet; DOF],
+    ) -> Result<(), Reason> {
         let name = |i: usize| model.coordinate_name(i).to_string();
         if let Some(i) = q.iter().position(|x| !x.is_finite()) {
             return Err(Reason::NotFinite {
@@ -424,8 +435,11 @@ impl Track {
         let qv = q.map(|x| x.v);
         let qd = q.map(|x| x.d1);
         let qdd = q.map(|x| x.d2);
-        // all finite and within their bounds (NaN fails `<=`): one branch for the sample
-        let within = (0..DOF).fold(true, |ok, i| ok & (m[i].abs() <= cx.limits.drive[i]));
+        // all finite and within their bounds (a missing bound is +∞, which ∞ does not
+        // exceed: hence the finiteness): one branch for the sample
+        let within = (0..DOF).fold(true, |ok, i| {
+            ok & m[i].is_finite() & (m[i].abs() <= cx.limits.drive[i])
+        });
         for (i, &value) in m.iter().enumerate().filter(|_| !within) {
             if !value.is_finite() {
                 return Err(Reason::NotFinite {
@@ -564,3 +578,7 @@ impl Track {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "track_tests.rs"]
+mod tests;
