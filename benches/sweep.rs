@@ -9,8 +9,8 @@
 //! as much CPU as the other sessions leave idle. The sweep's speed-up over the ceiling's is
 //! the sweep's own efficiency.
 //!
-//! Last, not timed: each worker's CPU time over repeated 2-thread sweeps
-//! (`/proc/thread-self/schedstat`, Linux), printed with how evenly the cells divided —
+//! Last, not timed: the workers' CPU time over repeated sweeps on 1 and on 2 threads
+//! (`/proc/thread-self/schedstat`, Linux), printed with how evenly the cells divided on 2 —
 //! the speed-up two free CPUs would give, whatever the load.
 //!
 //! `cargo bench --bench sweep`
@@ -97,36 +97,52 @@ fn cpu_ns() -> Option<u64> {
     s.split_whitespace().next()?.parse().ok()
 }
 
-/// Each worker's CPU time over 50 sweeps on 2 threads, and the speed-up the split allows
-/// (the total over the busiest worker's).
-fn balance(grid: &Grid, options: &Options, motion: &(impl ToolMotion + Sync)) {
+/// Each worker's CPU time over 50 sweeps on a pool of `threads`, ms; `None` without
+/// `/proc/thread-self/schedstat`.
+fn worker_cpu(
+    threads: usize,
+    grid: &Grid,
+    options: &Options,
+    motion: &(impl ToolMotion + Sync),
+) -> Option<Vec<f64>> {
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
+        .num_threads(threads)
         .build()
         .expect("a thread pool");
-    let Some(before) = pool
+    let before: Vec<u64> = pool
         .broadcast(|_| cpu_ns())
         .into_iter()
-        .collect::<Option<Vec<_>>>()
-    else {
-        println!("sweep balance: no /proc/thread-self/schedstat here");
-        return;
-    };
+        .collect::<Option<_>>()?;
     for _ in 0..50 {
         pool.install(|| run(grid, options, motion));
     }
     let after = pool.broadcast(|_| cpu_ns().unwrap_or(0));
-    let used: Vec<f64> = after
-        .iter()
-        .zip(&before)
-        .map(|(a, b)| a.saturating_sub(*b) as f64 * 1e-6)
-        .collect();
-    let total: f64 = used.iter().sum();
-    let busiest = used.iter().copied().fold(0.0, f64::max);
+    Some(
+        after
+            .iter()
+            .zip(&before)
+            .map(|(a, b)| a.saturating_sub(*b) as f64 * 1e-6)
+            .collect(),
+    )
+}
+
+/// The CPU time of 50 sweeps on 1 thread and on 2, and the speed-up the 2-thread split
+/// allows (the total over the busiest worker's).
+fn balance(grid: &Grid, options: &Options, motion: &(impl ToolMotion + Sync)) {
+    let (Some(one), Some(two)) = (
+        worker_cpu(1, grid, options, motion),
+        worker_cpu(2, grid, options, motion),
+    ) else {
+        println!("sweep balance: no /proc/thread-self/schedstat here");
+        return;
+    };
+    let total: f64 = two.iter().sum();
+    let busiest = two.iter().copied().fold(0.0, f64::max);
     println!(
-        "sweep balance, 50 sweeps on 2 threads: worker CPU time {:.1} ms and {:.1} ms; the split allows {:.3}x on two free CPUs",
-        used[0],
-        used[1],
+        "sweep balance, 50 sweeps: CPU time {:.1} ms on 1 thread; {:.1} ms + {:.1} ms = {total:.1} ms on 2, which split {:.3}x (the speed-up on two free CPUs)",
+        one[0],
+        two[0],
+        two[1],
         total / busiest
     );
 }
