@@ -13,7 +13,7 @@ fn run_csv(dir: &Path, configurations: Option<&str>) -> Output {
         "--motion",
         "spiral",
         "--samples",
-        "11",
+        "51",
     ])
     .arg("--csv")
     .arg(dir);
@@ -82,8 +82,9 @@ fn files_are_replaced_whole_and_no_temporary_is_left() {
     assert_eq!(listing(&dir), ["lower.csv", "upper.csv"]);
     let text = std::fs::read_to_string(dir.join("upper.csv")).unwrap();
     assert!(text.starts_with("t,q1,"), "{text}");
-    // header and 11 samples
-    assert_eq!(text.lines().count(), 12);
+    // header and 51 samples (fewer do not resolve the spiral's power to the balance
+    // tolerance, 1e-6: docs/run.md)
+    assert_eq!(text.lines().count(), 52);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -59,6 +59,7 @@
 mod outcome;
 mod pass;
 pub mod report;
+mod resolution;
 mod select;
 mod singular;
 pub mod sweep;
@@ -69,6 +70,7 @@ pub use outcome::{
     Comparison, Configuration, Crossing, Infeasibility, Measures, Reason, Samples, Selection,
 };
 pub use pass::compare;
+pub use resolution::BALANCE_TOLERANCE;
 pub use select::select;
 pub use track::{JUMP_TOLERANCE, KINK_TOLERANCE};
 pub use verify::{Convergence, Simulate, Verification, VerifyError, verify, verify_converging};
@@ -203,6 +205,11 @@ pub struct Options {
     /// configurations for the energy criteria, the largest peak for the peaks (see
     /// [`select`](crate::select)). Default `1e-9`.
     pub tie_tolerance: f64,
+    /// The largest work–energy balance residual, relative to a configuration's absolute
+    /// energy, that it accepts as the quadrature's error; beyond it the configuration is
+    /// infeasible, as the samples do not resolve its motion ([`Reason::Unresolved`]).
+    /// Default [`BALANCE_TOLERANCE`] (1e-6); `f64::INFINITY` turns the check off.
+    pub balance_tolerance: f64,
     /// The motion's name, for the reports (`None`: unnamed).
     pub label: Option<String>,
     /// Called with (samples done, samples in all) every hundredth of the way, for a
@@ -218,6 +225,7 @@ impl Default for Options {
             configurations: None,
             keep_samples: false,
             tie_tolerance: 1e-9,
+            balance_tolerance: BALANCE_TOLERANCE,
             label: None,
             progress: None,
         }

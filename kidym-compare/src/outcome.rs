@@ -270,6 +270,25 @@ pub enum Reason {
         /// The part its accelerations do not explain, rad/s.
         by: f64,
     },
+    /// The samples do not resolve the motion: the work–energy balance, which only the
+    /// quadrature's error keeps from zero, misses by more than
+    /// [`BALANCE_TOLERANCE`](crate::BALANCE_TOLERANCE) of the absolute energy — a joint
+    /// swings (next to a singularity) faster than the samples follow its power. Found once
+    /// the motion is over; the time is that of the sample where a drive's power is least
+    /// resolved (its largest fourth difference).
+    Unresolved {
+        /// The coordinate whose drive's power is least resolved there.
+        coordinate: String,
+        /// The balance residual, J.
+        residual: f64,
+        /// The absolute energy, J: the scale the residual is measured against.
+        energy: f64,
+        /// A number of samples that should resolve it (Simpson's order 4 from this run's
+        /// residual, with a margin of 2 in the residual).
+        samples: usize,
+        /// The tolerance, [`Options::balance_tolerance`](crate::Options::balance_tolerance).
+        tolerance: f64,
+    },
     /// The model produced a number that is not finite.
     NotFinite {
         /// Which quantity.
@@ -333,6 +352,20 @@ impl fmt::Display for Reason {
                 "the rate of {coordinate} changes by {} rad/s between samples, {} rad/s more than its accelerations explain (a kink: a corner in the tool law, or a singular boundary touched between samples; more samples tell which)",
                 Sig(*change),
                 Sig(*by)
+            ),
+            Reason::Unresolved {
+                coordinate,
+                residual,
+                energy,
+                samples,
+                tolerance,
+            } => write!(
+                f,
+                "the samples do not resolve the motion (a swing faster than the samples, worst at {coordinate}): the work–energy balance misses by {} J of the {} J through the drives ({}, over the {} the quadrature allows); --samples {samples} should resolve it",
+                Sig(*residual),
+                Sig(*energy),
+                Sig(residual.abs() / energy),
+                Sig(*tolerance)
             ),
             Reason::NotFinite { quantity } => {
                 write!(f, "the model gives a non-finite {quantity}")

@@ -83,6 +83,7 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         motors: all_motors(&motors),
         keep: options.keep_samples,
         duration,
+        balance_tolerance: options.balance_tolerance,
     };
     let starts = vec![[0.0; DOF]; followed.len()];
     let mut tracks = follow(model, motion, &cx, &followed, &starts, options.progress);

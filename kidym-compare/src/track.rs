@@ -1,9 +1,10 @@
 //! One configuration followed along the motion: choosing its joints at each sample,
 //! the feasibility checks, and the running sums of its measures.
 
+use crate::resolution::{self, Roughness};
 use crate::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
 use kidym_runtime::ik::{self, Boundary, IkError};
-use kidym_runtime::quadrature::simpson_factor;
+use kidym_runtime::quadrature::{sample_time, simpson_factor};
 use kidym_runtime::{ArmModel, Jet, Motor, Scalar};
 
 /// The largest step (rad) of a joint between two samples that its rates leave unexplained,
@@ -42,6 +43,8 @@ pub(super) struct Context {
     pub(super) motors: Option<[Motor; DOF]>,
     pub(super) keep: bool,
     pub(super) duration: f64,
+    /// [`Options::balance_tolerance`](crate::Options::balance_tolerance).
+    pub(super) balance_tolerance: f64,
 }
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
@@ -69,6 +72,8 @@ pub(super) struct Track {
     pub(super) failed: Option<Infeasibility>,
     pub(super) crossings: Vec<Crossing>,
     pub(super) sums: Sums,
+    /// Where its drive powers are least resolved so far.
+    pub(super) rough: Roughness,
     pub(super) samples: Option<Samples>,
     /// Its joints at the first sample, once it passed.
     pub(super) start: Option<[f64; DOF]>,
@@ -106,6 +111,7 @@ impl Track {
             failed: None,
             crossings: Vec::new(),
             sums: Sums::default(),
+            rough: Roughness::default(),
             samples: keep.then(|| Samples {
                 dof: DOF,
                 q: Vec::with_capacity(n * DOF),
@@ -409,8 +415,9 @@ impl Track {
         let f = simpson_factor(k, cx.n);
         let s = &mut self.sums;
         let (mut drawn, mut absolute, mut electrical) = (0.0, 0.0, 0.0);
-        for i in 0..DOF {
-            let p = m[i] * qd[i];
+        let powers: [f64; DOF] = core::array::from_fn(|i| m[i] * qd[i]);
+        self.rough.observe(k, &powers);
+        for (i, &p) in powers.iter().enumerate() {
             s.work[i] += f * p;
             drawn += p.max(0.0);
             absolute += p.abs();
@@ -494,6 +501,23 @@ impl Track {
                     quantity: "sum over the motion (a work or energy overflows)".to_string(),
                 },
             });
+        }
+        // the balance only the quadrature's error keeps from zero: a motion the samples do
+        // not resolve (resolution.rs)
+        if let Some(m) = &measures
+            && let Some((k, reason)) =
+                resolution::unresolved(m, &self.rough, cx, |i| model.coordinate_name(i).to_string())
+        {
+            measures = None;
+            self.failed = Some(Infeasibility {
+                time: sample_time(k, cx.n, cx.duration),
+                reason,
+            });
+            if let Some(sm) = &mut self.samples {
+                for v in [&mut sm.q, &mut sm.qd, &mut sm.qdd, &mut sm.drive] {
+                    v.truncate(k * DOF);
+                }
+            }
         }
         Configuration {
             index: self.config,

@@ -218,6 +218,74 @@ fn along_the_axis_joint_1_stays_and_beside_it_the_rates_blow_up() {
     }
 }
 
+/// A diagonal line with the tool tilted whose wrist point misses axis 1 by 2.4 mm (`near`):
+/// joint 1 swings round the axis at ~280 rad/s, its drive at ~2e5 N·m, within a few
+/// samples. Neither the jump nor the kink check sees it, as the joint values are nearly
+/// resolved; the power is not: with 1001 samples the work–energy balance misses by ~7 % of
+/// the absolute energy (by 4e-4 with 2001), where a resolved motion's misses by ~1e-10. Every
+/// configuration says so (unresolved, at joint 1, at the swing), with a number of samples
+/// that resolves it — and with that many every configuration is feasible and balances.
+#[test]
+fn a_swing_round_axis_1_faster_than_the_samples_is_unresolved() {
+    let near = irb::motion("near").unwrap();
+    let mut suggested = 0;
+    for n in [1001, 2001] {
+        let c = compare(&irb::Model, &near, &options(n));
+        let table = report::table(&c);
+        for k in &c.configurations {
+            let Some(kidym::compare::Infeasibility {
+                time,
+                reason:
+                    Reason::Unresolved {
+                        coordinate,
+                        residual,
+                        energy,
+                        samples,
+                        ..
+                    },
+            }) = &k.infeasible
+            else {
+                panic!("{n} samples, {}: {:?}\n{table}", k.name, k.infeasible);
+            };
+            assert_eq!(coordinate, "q1", "{table}");
+            assert!((time - 0.99).abs() < 0.01, "{time}");
+            let ratio = residual.abs() / energy;
+            assert!(ratio > 1e-4, "{n} samples: {ratio:e}");
+            assert!(*samples > n && samples % 2 == 1, "{samples}");
+            // the laws are kept up to the sample before the swing
+            let kept = k.samples.as_ref().unwrap().len();
+            assert_eq!(kept, (time / c.step()).round() as usize, "{time}");
+            if n == 1001 {
+                suggested = suggested.max(*samples);
+            }
+        }
+        assert!(
+            table.contains("samples do not resolve the motion"),
+            "{table}"
+        );
+        assert_eq!(c.selection, Selection::NoneFeasible);
+        // without the balance check, what was reported before: feasible everywhere
+        let unchecked = Options {
+            balance_tolerance: f64::INFINITY,
+            ..options(n)
+        };
+        let c = compare(&irb::Model, &near, &unchecked);
+        assert!(c.configurations.iter().all(|k| k.feasible()), "{n}");
+    }
+    let c = compare(&irb::Model, &near, &options(suggested));
+    let table = report::table(&c);
+    for k in &c.configurations {
+        assert!(k.infeasible.is_none(), "{suggested} samples\n{table}");
+        let rate = k.measures.as_ref().unwrap().peak_rate[0];
+        assert!(rate > 250.0, "{}: joint 1 at {rate} rad/s", k.name);
+    }
+    let r = worst_balance(&c);
+    assert!(
+        r < 1e-10,
+        "{suggested} samples: balance residual {r:e}\n{table}"
+    );
+}
+
 /// `kidym run` (the interpreter) on the line over the base: every configuration feasible,
 /// crossing axis 1 into the other shoulder, and the same JSON document, bit for bit, as
 /// the comparison of the generated model.

@@ -1,0 +1,124 @@
+//! Whether the samples resolve the motion. The joint laws at the samples are exact (jets),
+//! and so are the kinetic and potential energies at the ends; the only error of the
+//! work–energy balance is the quadrature's. Its residual is therefore a measure, free of
+//! charge, of how well Simpson's rule on the samples integrates the power — and a joint
+//! swinging past a singularity faster than the samples follow it shows there (issue 9:
+//! joint 1 at ~280 rad/s within a few samples misses by 7 % of the absolute energy,
+//! where a resolved motion misses by ~1e-10).
+
+use crate::track::{Context, DOF};
+use crate::{Measures, Reason};
+
+/// The largest balance residual, relative to the absolute energy `∫Σ|M_i q̇_i| dt`, that
+/// the comparison accepts as quadrature error of a resolved motion; beyond it a
+/// configuration is infeasible ([`Reason::Unresolved`]).
+///
+/// Measured (`kidym run --json`, every motion of `models/` and `tests/data/`): at the
+/// default 1001 samples healthy motions leave at most 7e-11 (the IRB 2400's lines over
+/// the base; the welder's spiral 3.4e-12, the UR5's seam 1.4e-12), falling as h⁴ (spiral
+/// 3.3e-8 at 101 samples, 4.7e-7 at 51); the swing round axis 1 leaves 7.1e-2 at 1001
+/// samples and 4.4e-4 at 2001. 1e-6 lies four orders above the first and four and a half
+/// below the second, and above the rounding of the sums at any sample count the CLI takes
+/// (N ε ≈ 2.2e-9 at 10⁷ samples). A relative error of 1e-6 in the work is what the
+/// measures can then be trusted to; smooth motions reach it from about 51 samples.
+pub const BALANCE_TOLERANCE: f64 = 1e-6;
+
+/// Where a configuration's drive powers are least resolved: the largest fourth difference
+/// of a power over five samples, `|Δ⁴p_i|` (Simpson's error term on that stretch, up to a
+/// factor `h/90`), or the second difference before five samples were seen.
+#[derive(Default)]
+pub(crate) struct Roughness {
+    /// The powers of the last four samples, oldest first.
+    last: [[f64; DOF]; 4],
+    /// How many samples were seen.
+    seen: usize,
+    /// The worst difference: its size, its middle sample, the coordinate.
+    worst: (f64, usize, usize),
+    /// Whether `worst` is a fourth difference.
+    fourth: bool,
+}
+
+impl Roughness {
+    /// Sample `k`'s powers `p` (the samples come in order).
+    pub(crate) fn observe(&mut self, k: usize, p: &[f64; DOF]) {
+        for i in 0..DOF {
+            let l = |j: usize| self.last[j][i];
+            let (d, fourth) = match self.seen {
+                0 | 1 => continue,
+                2..4 => (p[i] - 2.0 * l(3) + l(2), false),
+                _ => (p[i] - 4.0 * l(3) + 6.0 * l(2) - 4.0 * l(1) + l(0), true),
+            };
+            let middle = if fourth { k - 2 } else { k - 1 };
+            let better_kind = fourth && !self.fourth;
+            if better_kind || (fourth == self.fourth && d.abs() > self.worst.0) {
+                (self.worst, self.fourth) = ((d.abs(), middle, i), fourth);
+            }
+        }
+        self.last.rotate_left(1);
+        self.last[3] = *p;
+        self.seen += 1;
+    }
+}
+
+/// Whether a feasible configuration's measures `m` balance within the tolerance
+/// ([`BALANCE_TOLERANCE`] by default, plus the rounding of the end energies); if not, the sample
+/// where its power is least resolved, the coordinate there, and the reason.
+pub(crate) fn unresolved(
+    m: &Measures,
+    rough: &Roughness,
+    cx: &Context,
+    name: impl Fn(usize) -> String,
+) -> Option<(usize, Reason)> {
+    let residual = m.balance_residual();
+    let ends = m.kinetic_start.abs()
+        + m.kinetic_end.abs()
+        + m.potential_start.abs()
+        + m.potential_end.abs();
+    let tolerance = cx.balance_tolerance;
+    let allowed = tolerance * m.energy_absolute + 64.0 * f64::EPSILON * ends;
+    // `!(>)`: an infinite tolerance accepts everything, even against a zero energy
+    if !(residual.abs() > allowed) {
+        return None;
+    }
+    // Simpson's error falls as h⁴: the step that brings the residual to half the allowed
+    let factor = (2.0 * residual.abs() / allowed).powf(0.25);
+    let intervals = ((cx.n - 1) as f64 * factor).ceil();
+    let samples = if intervals < 1e15 {
+        let even = intervals as usize + intervals as usize % 2;
+        even + 1
+    } else {
+        usize::MAX
+    };
+    let (_, k, i) = rough.worst;
+    Some((
+        k,
+        Reason::Unresolved {
+            coordinate: name(i),
+            residual,
+            energy: m.energy_absolute,
+            samples,
+            tolerance,
+        },
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_roughest_stretch_is_found() {
+        let mut r = Roughness::default();
+        // a cubic power on every coordinate but the third, which has a spike at sample 6:
+        // Δ⁴ of a cubic vanishes
+        for k in 0..12 {
+            let x = k as f64;
+            let mut p = [x * x * x; DOF];
+            p[2] += if k == 6 { 1.0 } else { 0.0 };
+            r.observe(k, &p);
+        }
+        assert!(r.fourth);
+        assert_eq!((r.worst.1, r.worst.2), (6, 2));
+        assert_eq!(r.worst.0, 6.0);
+    }
+}
