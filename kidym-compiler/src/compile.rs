@@ -30,6 +30,8 @@ pub fn compile_in(
         Some(s) => match compile_text(file, &s.text) {
             Ok(mut c) => {
                 c.inputs.push(s.urdf.clone());
+                // the warnings' spans are in the spliced text: back to the files
+                c.warnings = s.locate_warnings(&c.model.warnings, file, source);
                 Ok(c)
             }
             Err(d) => Err(s.locate(d, file, source)),
@@ -50,7 +52,13 @@ fn compile_text(file: &str, source: &str) -> Result<Compiled, Diagnostics> {
         d.sort_by_key(|d| d.span.as_ref().map_or(usize::MAX, |s| s.start));
         Diagnostics::new(file, source, d)
     })?;
+    let warnings = if model.warnings.is_empty() {
+        Vec::new()
+    } else {
+        vec![Diagnostics::new(file, source, model.warnings.clone())]
+    };
     Ok(Compiled {
+        warnings,
         model,
         source: source.to_string(),
         ik: derived.ik,

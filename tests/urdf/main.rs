@@ -15,6 +15,7 @@ mod rebuild;
 mod reference;
 mod scale;
 mod transmission;
+mod warnings;
 
 use common::Rng;
 use kidym::compiler::eval::Interpreted;

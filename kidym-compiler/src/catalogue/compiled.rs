@@ -20,6 +20,11 @@ pub struct Compiled {
     /// Other files the model was built from (`[model] urdf`): the generated module
     /// `include_bytes!`s them so that cargo rebuilds when they change.
     pub inputs: Vec<std::path::PathBuf>,
+    /// The model's warnings ([`Model::warnings`], whose spans are in [`Compiled::source`])
+    /// located in the files they are about, ready to render: the model file, and for a
+    /// `[model] urdf` model the URDF where a frame it gives is warned about. Empty when
+    /// there are none.
+    pub warnings: Vec<crate::model::Diagnostics>,
 }
 
 impl Compiled {

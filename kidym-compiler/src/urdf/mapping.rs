@@ -8,6 +8,7 @@ use crate::model::Diagnostic;
 use crate::model::names::NameKind;
 use std::collections::HashMap;
 use std::fmt::Write as _;
+use std::ops::Range;
 
 /// What `kidym import` may be told besides the file.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -28,6 +29,10 @@ pub struct Mapped {
     pub bodies: Vec<(String, String)>,
     /// The `[[body]]` tables of `text`.
     pub body_tables: String,
+    /// Where the frames' steps in [`Mapped::body_tables`] come from in the URDF: each
+    /// step's byte range there, and the span of what it was made from (an `rpy` number, or
+    /// the joint's name for the rest), for messages about them.
+    pub sources: Vec<(Range<usize>, Range<usize>)>,
     /// The `[limits]` entries: key and the inline table's contents (`range = [-1, 1]`).
     pub limits: Vec<(String, String)>,
     /// The `[[element]]` tables of `text` other than the rotors, and the transmissions'
@@ -76,16 +81,17 @@ pub fn rpy_matrix([r, p, y]: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 /// The elementary transforms of an `<origin>`: shifts along the parent's axes, then
-/// `rz(yaw) ry(pitch) rx(roll)`; zeros left out.
-fn origin_steps(o: &Origin, out: &mut Vec<String>) {
+/// `rz(yaw) ry(pitch) rx(roll)`; zeros left out. Each with where its number is written,
+/// if known.
+fn origin_steps(o: &Origin, out: &mut Vec<(String, Option<(usize, usize)>)>) {
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
         if o.xyz[k] != 0.0 {
-            out.push(format!("t{axis}({})", num(o.xyz[k])));
+            out.push((format!("t{axis}({})", num(o.xyz[k])), None));
         }
     }
     for (k, axis) in [(2, "z"), (1, "y"), (0, "x")] {
         if o.rpy[k] != 0.0 {
-            out.push(format!("r{axis}({})", angle(o.rpy[k])));
+            out.push((format!("r{axis}({})", angle(o.rpy[k])), o.rpy_at[k]));
         }
     }
 }
@@ -252,6 +258,7 @@ pub fn map(
     let _ = writeln!(out, "coordinates = [{}]", list.join(", "));
     let _ = writeln!(out, "gravity = [0, 0, -9.81]");
     let head = std::mem::take(&mut out);
+    let mut sources = Vec::new();
     for &l in &order {
         let link = &urdf.links[l];
         let name = &body_names[l];
@@ -293,7 +300,7 @@ pub fn map(
                     joint.name,
                     kind_name(joint.kind)
                 );
-                steps.push(joint_step(prismatic, joint.axis, c, 1.0, 0.0));
+                steps.push((joint_step(prismatic, joint.axis, c, 1.0, 0.0), None));
             }
             (None, Some((leader, m, o))) => {
                 let c = coord_of[leader].as_deref().unwrap_or("?");
@@ -306,13 +313,22 @@ pub fn map(
                     num(m),
                     num(o)
                 );
-                steps.push(joint_step(prismatic, joint.axis, c, m, o));
+                steps.push((joint_step(prismatic, joint.axis, c, m, o), None));
             }
             (None, None) => {
                 let _ = writeln!(out, "# joint \"{}\" (fixed)", joint.name);
             }
         }
-        let _ = writeln!(out, "frame = \"{}\"", steps.join(" "));
+        out.push_str("frame = \"");
+        for (n, (step, at)) in steps.iter().enumerate() {
+            if n > 0 {
+                out.push(' ');
+            }
+            let from = at.map_or(joint.span.clone(), |(a, b)| a..b);
+            sources.push((out.len()..out.len() + step.len(), from));
+            out.push_str(step);
+        }
+        out.push_str("\"\n");
         if tree.follows[j].is_some() {
             let _ = writeln!(out, "mimic = true");
         }
@@ -398,6 +414,7 @@ pub fn map(
     Some(Mapped {
         text,
         body_tables: out,
+        sources,
         limits,
         element_tables: elements,
         rotors: transmissions.rotors,

@@ -60,6 +60,9 @@ pub struct Origin {
     pub xyz: [f64; 3],
     /// Roll, pitch, yaw, rad.
     pub rpy: [f64; 3],
+    /// Where each of roll, pitch, yaw is written in the file (byte offsets, start and
+    /// end), if it is: messages about the model's frames point there.
+    pub rpy_at: [Option<(usize, usize)>; 3],
 }
 
 /// Joint types of URDF.
@@ -212,6 +215,27 @@ pub(super) struct Reader<'p> {
     pub(super) problems: &'p mut Problems,
 }
 
+/// The whitespace-separated parts of an attribute's value, each with its span (the value
+/// is the file's text unless it holds entity references; then each part's span is the
+/// whole value).
+fn parts<'a>(a: roxmltree::Attribute<'a, 'a>) -> Vec<(&'a str, Span)> {
+    let value = a.value();
+    let start = a.range_value().start;
+    let exact = a.range_value().len() == value.len();
+    value
+        .split_whitespace()
+        .map(|p| {
+            let off = p.as_ptr() as usize - value.as_ptr() as usize;
+            let span = if exact {
+                start + off..start + off + p.len()
+            } else {
+                a.range_value()
+            };
+            (p, span)
+        })
+        .collect()
+}
+
 /// The span of an element's start tag's name (`<joint`).
 pub(super) fn start_tag(n: Node) -> Span {
     let s = n.range().start;
@@ -285,23 +309,7 @@ impl Reader<'_> {
             }
             return default;
         };
-        let value = a.value();
-        let start = a.range_value().start;
-        // each number with its span (the value is the file's text unless it holds entity
-        // references; then the whole value is shown)
-        let exact = a.range_value().len() == value.len();
-        let parts: Vec<(&str, Span)> = value
-            .split_whitespace()
-            .map(|p| {
-                let off = p.as_ptr() as usize - value.as_ptr() as usize;
-                let span = if exact {
-                    start + off..start + off + p.len()
-                } else {
-                    a.range_value()
-                };
-                (p, span)
-            })
-            .collect();
+        let parts = parts(a);
         let help = if N == 1 {
             format!("`{attr}` is a finite number, e.g. {attr}=\"0\"")
         } else {
@@ -360,9 +368,16 @@ impl Reader<'_> {
         };
         let xyz = self.numbers(o, "xyz", Some([0.0; 3]));
         let rpy = self.numbers(o, "rpy", Some([0.0; 3]));
+        let mut rpy_at = [None; 3];
+        if let Some(a) = o.attribute_node("rpy") {
+            for (at, (_, span)) in rpy_at.iter_mut().zip(parts(a)) {
+                *at = Some((span.start, span.end));
+            }
+        }
         Some(Origin {
             xyz: xyz?,
             rpy: rpy?,
+            rpy_at,
         })
     }
 

@@ -6,7 +6,9 @@
 //! the names the model file does not limit itself, and the rotors of its transmissions for
 //! the drives the model file gives no rotor) after the end. The validator then sees
 //! one ordinary model; [`Spliced::locate`] maps its messages back to the model file's
-//! positions (a message about the URDF's part names the URDF instead).
+//! positions (a message about the URDF's part names the URDF instead), and
+//! [`Spliced::locate_warnings`] its warnings, those about a frame the URDF gives to the
+//! URDF's own line and column.
 
 use super::{Options, import};
 use crate::model::{Diagnostic, Diagnostics};
@@ -56,33 +58,124 @@ pub struct Spliced {
     inserted: Range<usize>,
     /// Length of the model file's own text.
     own: usize,
+    /// The URDF's text.
+    urdf_text: String,
+    /// Where the URDF's `[[body]]` tables start in [`Spliced::text`].
+    bodies: usize,
+    /// Where their frames' steps come from in the URDF ([`Mapped::sources`](super::mapping::Mapped::sources)).
+    sources: Vec<(Range<usize>, Range<usize>)>,
+}
+
+/// Where a span of the spliced text lies in the files the user wrote.
+enum Place {
+    /// In the model file, there.
+    Own(Range<usize>),
+    /// In a frame the URDF gives, made from this part of the URDF.
+    Urdf(Range<usize>),
+    /// In what the URDF gives, elsewhere (an inertia, a limit, an element).
+    Given,
 }
 
 impl Spliced {
-    /// Messages about the spliced text → messages about the model file.
-    pub fn locate(&self, mut d: Diagnostics, file: &str, source: &str) -> Diagnostics {
+    /// Where `span` of the spliced text lies.
+    fn place(&self, span: &Range<usize>) -> Place {
         let n = self.inserted.len();
+        let map = |x: usize| {
+            if x < self.inserted.start {
+                Some(x)
+            } else if x < self.inserted.end || x - n >= self.own {
+                None
+            } else {
+                Some(x - n)
+            }
+        };
+        if let (Some(a), Some(b)) = (map(span.start), map(span.end.max(span.start + 1) - 1)) {
+            return Place::Own(a..(b + 1).max(a));
+        }
+        let inside = |r: &Range<usize>| {
+            let r = self.bodies + r.start..self.bodies + r.end;
+            r.start <= span.start && span.end <= r.end
+        };
+        match self.sources.iter().find(|(r, _)| inside(r)) {
+            Some((_, from)) => Place::Urdf(from.clone()),
+            None => Place::Given,
+        }
+    }
+
+    /// `message` said of what the URDF gives, at `from` in it if known.
+    fn given(&self, message: &str, from: Option<&Range<usize>>) -> String {
         let urdf = self.urdf.display();
+        match from {
+            Some(r) => {
+                let (line, col) = crate::model::diagnostic::line_col(&self.urdf_text, r.start);
+                format!("{message} (in what {urdf} gives the model, from {urdf}:{line}:{col})")
+            }
+            None => format!("{message} (in what {urdf} gives the model)"),
+        }
+    }
+
+    /// Messages about the spliced text → messages about the model file (those about what
+    /// the URDF gives name it, and where in it, if a frame's step).
+    pub fn locate(&self, mut d: Diagnostics, file: &str, source: &str) -> Diagnostics {
         for p in &mut d.list {
             let Some(span) = p.span.clone() else { continue };
-            let map = |x: usize| {
-                if x < self.inserted.start {
-                    Some(x)
-                } else if x < self.inserted.end || x - n >= self.own {
-                    None
-                } else {
-                    Some(x - n)
-                }
-            };
-            match (map(span.start), map(span.end.max(span.start + 1) - 1)) {
-                (Some(a), Some(b)) => p.span = Some(a..(b + 1).max(a)),
-                _ => {
+            match self.place(&span) {
+                Place::Own(s) => p.span = Some(s),
+                Place::Urdf(from) => {
                     p.span = None;
-                    p.message = format!("{} (in what {urdf} gives the model)", p.message);
+                    p.message = self.given(&p.message, Some(&from));
+                }
+                Place::Given => {
+                    p.span = None;
+                    p.message = self.given(&p.message, None);
                 }
             }
         }
         Diagnostics::new(file, source, d.list)
+    }
+
+    /// Warnings about the spliced text → those about the model file (`file`, `source`),
+    /// then those about a frame the URDF gives, located in the URDF; either list left out
+    /// when empty.
+    pub fn locate_warnings(
+        &self,
+        list: &[Diagnostic],
+        file: &str,
+        source: &str,
+    ) -> Vec<Diagnostics> {
+        let (mut own, mut urdf) = (Vec::new(), Vec::new());
+        for w in list {
+            let mut w = w.clone();
+            match w.span.clone().map(|s| self.place(&s)) {
+                None => own.push(w),
+                Some(Place::Own(s)) => {
+                    w.span = Some(s);
+                    own.push(w);
+                }
+                Some(Place::Urdf(from)) => {
+                    // the span pointed into the generated step (`rz(7)`): the label
+                    // holds for the URDF's number; the help must not suggest `deg()`,
+                    // which a URDF cannot say (a frame's only warning is that angle's)
+                    w.span = Some(from);
+                    w.help =
+                        Some("a URDF's rpy is in radians: for degrees, multiply by π/180".into());
+                    urdf.push(w);
+                }
+                Some(Place::Given) => {
+                    w.span = None;
+                    w.message = self.given(&w.message, None);
+                    own.push(w);
+                }
+            }
+        }
+        let urdf_name = self.urdf.display().to_string();
+        [
+            Diagnostics::new(file, source, own),
+            Diagnostics::new(&urdf_name, &self.urdf_text, urdf),
+        ]
+        .into_iter()
+        .filter(|d| !d.list.is_empty())
+        .collect()
     }
 }
 
@@ -152,6 +245,7 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
     let inserted = start..out.len();
     out.push_str(&source[at..]);
     let _ = writeln!(out, "\n# ---- from {} ([model] urdf) ----", path.display());
+    let bodies = out.len();
     out.push_str(&mapped.body_tables);
     out.push_str(&mapped.element_tables);
     // a rotor of the model file replaces the URDF's on that drive
@@ -173,6 +267,9 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
         urdf: path,
         inserted,
         own: source.len() + usize::from(at == source.len() && !source.ends_with('\n')),
+        urdf_text: text,
+        bodies,
+        sources: mapped.sources,
     }))
 }
 

@@ -269,9 +269,11 @@ pub fn write_stdout(text: &str) -> Result<(), Failure> {
 /// Warnings (valid, but probably not meant) go to standard error.
 pub fn load(path: &Path) -> Result<Compiled, Failure> {
     let c = compiler::compile_file(path).map_err(|d| Failure(d.render()))?;
-    if !c.model.warnings.is_empty() {
-        let file = path.display().to_string();
-        let w = compiler::model::Diagnostics::new(&file, &c.source, c.model.warnings.clone());
+    for (i, w) in c.warnings.iter().enumerate() {
+        // one file's warnings after another's, apart as within one file
+        if i > 0 {
+            eprintln!();
+        }
         eprint!("{}", w.render_warnings());
     }
     Ok(c)
