@@ -6,31 +6,16 @@
 //! `cargo test`, the artifacts of the compiler and its dependencies: they are not built
 //! again.
 
-use std::process::Command;
+#[path = "common/cargo.rs"]
+mod cargo;
 
-fn cargo() -> Command {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.current_dir(env!("CARGO_MANIFEST_DIR"));
-    cmd
-}
+use cargo::{cargo, member, succeeds};
 
 #[test]
 fn generated_modules_build_in_a_no_std_crate() {
-    let out = cargo()
-        .args([
-            "build",
-            "--quiet",
-            "--profile",
-            "test",
-            "-p",
-            "kidym-no-std-check",
-        ])
-        .output()
-        .expect("cargo runs");
-    assert!(
-        out.status.success(),
-        "the no_std crate does not build:\n{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeeds(
+        member("build", "kidym-no-std-check"),
+        "the no_std crate does not build",
     );
 }
 

@@ -117,6 +117,23 @@ impl PartialOrd for Lanes {
     }
 }
 
+/// `Scalar` methods that apply `f64`'s method of the same name to each lane: unary
+/// (`sin`), or `binary` (`atan2(self, x)`), lane by lane.
+macro_rules! per_lane {
+    (binary $($name:ident),*) => {$(
+        #[inline(always)]
+        fn $name(self, other: Self) -> Self {
+            self.zip(other, Scalar::$name)
+        }
+    )*};
+    ($($name:ident),*) => {$(
+        #[inline(always)]
+        fn $name(self) -> Self {
+            self.map(Scalar::$name)
+        }
+    )*};
+}
+
 impl Scalar for Lanes {
     #[inline(always)]
     fn cst(v: f64) -> Self {
@@ -128,14 +145,6 @@ impl Scalar for Lanes {
         self.0[0]
     }
     #[inline(always)]
-    fn sin(self) -> Self {
-        self.map(Scalar::sin)
-    }
-    #[inline(always)]
-    fn cos(self) -> Self {
-        self.map(Scalar::cos)
-    }
-    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let sc = self.0.map(Scalar::sin_cos);
         (
@@ -143,54 +152,22 @@ impl Scalar for Lanes {
             Lanes(core::array::from_fn(|i| sc[i].1)),
         )
     }
-    #[inline(always)]
-    fn tan(self) -> Self {
-        self.map(Scalar::tan)
-    }
-    #[inline(always)]
-    fn asin(self) -> Self {
-        self.map(Scalar::asin)
-    }
-    #[inline(always)]
-    fn acos(self) -> Self {
-        self.map(Scalar::acos)
-    }
-    #[inline(always)]
-    fn atan(self) -> Self {
-        self.map(Scalar::atan)
-    }
-    #[inline(always)]
-    fn atan2(self, x: Self) -> Self {
-        self.zip(x, Scalar::atan2)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        self.map(Scalar::sqrt)
-    }
-    #[inline(always)]
-    fn exp(self) -> Self {
-        self.map(Scalar::exp)
-    }
-    #[inline(always)]
-    fn ln(self) -> Self {
-        self.map(Scalar::ln)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        self.map(Scalar::abs)
-    }
-    #[inline(always)]
-    fn sign(self) -> Self {
-        self.map(Scalar::sign)
-    }
-    #[inline(always)]
-    fn powf(self, e: Self) -> Self {
-        self.zip(e, Scalar::powf)
-    }
-    #[inline(always)]
-    fn root_of_square(self) -> Self {
-        self.map(Scalar::root_of_square)
-    }
+    // the rest: `f64`'s own on each lane (so each lane rounds as the scalar code does)
+    per_lane!(
+        sin,
+        cos,
+        tan,
+        asin,
+        acos,
+        atan,
+        sqrt,
+        exp,
+        ln,
+        abs,
+        sign,
+        root_of_square
+    );
+    per_lane!(binary atan2, powf);
     #[inline(always)]
     fn compose(x: crate::Jet, _t: Self) -> Self {
         Lanes::splat(x.v)

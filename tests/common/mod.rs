@@ -2,6 +2,7 @@
 //! random tree models that use every element kind, and the `kidym` binary's launcher.
 #![allow(dead_code)]
 
+pub mod cargo;
 pub mod chain;
 pub mod humanoid;
 

@@ -4,10 +4,10 @@
 //! link length and a mass) and the crate run again by cargo, which must rebuild it: the
 //! printed values follow the URDF, each equal to the interpreter's on that URDF.
 
+use crate::common::cargo::{member, succeeds};
 use kidym::compiler::eval::Interpreted;
 use kidym::runtime::Model as _;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const STATE: ([f64; 2], [f64; 2], [f64; 2]) = ([0.3, -0.7], [0.5, 1.1], [-0.4, 0.9]);
 
@@ -17,26 +17,9 @@ fn crate_dir() -> PathBuf {
 
 /// `cargo run` of the crate with its model read from `dir`: the printed numbers.
 fn run(dir: &Path) -> Vec<f64> {
-    let out = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("KIDYM_MANIFEST_DIR", dir)
-        .args([
-            "run",
-            "--quiet",
-            "--profile",
-            "test",
-            "-p",
-            "kidym-urdf-rebuild",
-        ])
-        .output()
-        .expect("cargo runs");
-    assert!(
-        out.status.success(),
-        "the crate does not build or run:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout)
-        .unwrap()
+    let mut cmd = member("run", "kidym-urdf-rebuild");
+    cmd.env("KIDYM_MANIFEST_DIR", dir);
+    succeeds(cmd, "the crate does not build or run")
         .lines()
         .map(|l| l.parse().unwrap_or_else(|e| panic!("`{l}`: {e}")))
         .collect()
