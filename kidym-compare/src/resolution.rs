@@ -41,12 +41,12 @@ pub(crate) struct Roughness {
 impl Roughness {
     /// Sample `k`'s powers `p` (the samples come in order).
     pub(crate) fn observe(&mut self, k: usize, p: &[f64; DOF]) {
-        for i in 0..DOF {
+        for (i, &x) in p.iter().enumerate() {
             let l = |j: usize| self.last[j][i];
             let (d, fourth) = match self.seen {
                 0 | 1 => continue,
-                2..4 => (p[i] - 2.0 * l(3) + l(2), false),
-                _ => (p[i] - 4.0 * l(3) + 6.0 * l(2) - 4.0 * l(1) + l(0), true),
+                2..4 => (x - 2.0 * l(3) + l(2), false),
+                _ => (x - 4.0 * l(3) + 6.0 * l(2) - 4.0 * l(1) + l(0), true),
             };
             let middle = if fourth { k - 2 } else { k - 1 };
             let better_kind = fourth && !self.fourth;
@@ -76,8 +76,8 @@ pub(crate) fn unresolved(
         + m.potential_end.abs();
     let tolerance = cx.balance_tolerance;
     let allowed = tolerance * m.energy_absolute + 64.0 * f64::EPSILON * ends;
-    // `!(>)`: an infinite tolerance accepts everything, even against a zero energy
-    if !(residual.abs() > allowed) {
+    // an infinite tolerance accepts everything, even against a zero energy (inf · 0 is NaN)
+    if tolerance == f64::INFINITY || residual.abs() <= allowed {
         return None;
     }
     // Simpson's error falls as h⁴: the step that brings the residual to half the allowed
