@@ -286,6 +286,52 @@ fn a_swing_round_axis_1_faster_than_the_samples_is_unresolved() {
     );
 }
 
+/// The same through `kidym run`: the JSON's `reason` and `infeasible_at` and the HTML
+/// report say it for every configuration, and the run fails (none feasible).
+#[test]
+fn kidym_run_says_the_swing_is_unresolved_in_the_json_and_the_html() {
+    let html = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("near.html");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args([
+            "run",
+            "tests/data/irb2400_over_base.toml",
+            "--motion",
+            "near",
+        ])
+        .arg("--json")
+        .arg("--html")
+        .arg(&html)
+        .output()
+        .expect("the kidym binary runs");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let configs = doc["configurations"].as_array().unwrap();
+    assert_eq!(configs.len(), 8);
+    for k in configs {
+        assert_eq!(k["feasible"], false, "{k}");
+        let reason = k["reason"].as_str().unwrap();
+        assert!(
+            reason.starts_with("the samples do not resolve the motion")
+                && reason.contains("worst at q1")
+                && reason.contains("--samples 194"),
+            "{reason}"
+        );
+        let at = k["infeasible_at"].as_f64().unwrap();
+        assert!((at - 0.99).abs() < 0.01, "{at}");
+    }
+    let page = std::fs::read_to_string(&html).unwrap();
+    // each configuration's reason, in its data and in the terminal table the page shows
+    let said = page
+        .matches("the samples do not resolve the motion")
+        .count();
+    assert_eq!(said, 16);
+}
+
 /// `kidym run` (the interpreter) on the line over the base: every configuration feasible,
 /// crossing axis 1 into the other shoulder, and the same JSON document, bit for bit, as
 /// the comparison of the generated model.
