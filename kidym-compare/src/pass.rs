@@ -87,6 +87,7 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         keep: options.keep_samples,
         duration,
         limits: Limits::new(&ranges, &max_rates, &bounds),
+        balance_tolerance: options.balance_tolerance,
     };
     let starts = vec![[0.0; DOF]; followed.len()];
     let mut tracks = follow(model, motion, &cx, &followed, &starts, options.progress);
