@@ -105,6 +105,7 @@ fn the_fast_path_passes_exactly_the_samples_the_detailed_checks_pass() {
         keep: false,
         duration: 1.0,
         limits: Limits::new(&ranges, &max_rates, &[None; DOF]),
+        balance_tolerance: crate::BALANCE_TOLERANCE,
     };
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let mut passed = 0;
@@ -162,6 +163,7 @@ fn a_non_finite_drive_value_fails_with_or_without_a_bound() {
         keep: false,
         duration: 1.0,
         limits: Limits::new(&[None; DOF], &[None; DOF], &bounds),
+        balance_tolerance: crate::BALANCE_TOLERANCE,
     };
     let q = [Jet::constant(0.1); DOF];
     for (i, bad) in [
