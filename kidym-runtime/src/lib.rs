@@ -30,6 +30,7 @@ pub mod motion;
 mod pose;
 pub mod quadrature;
 mod scalar;
+pub mod tape;
 #[cfg(test)]
 mod test_rng;
 

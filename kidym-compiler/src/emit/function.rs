@@ -4,6 +4,7 @@ use super::names::{Locals, Names};
 use super::registers::{Registers, is_big};
 use super::result::result;
 use super::signature::{Signature, signature};
+use super::tape::{self, Outputs, is_tape};
 use super::trig::{Step, schedule};
 use crate::catalogue::{Constants, Function, Shape};
 use crate::sym::{Arg, Op};
@@ -29,7 +30,19 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         params,
         destructure,
     } = signature(f, cx);
-    let (body, outs, allow) = if is_big(&f.program) {
+    let mut whole = None;
+    let (body, outs, allow) = if is_tape(&f.program) {
+        let (body, outputs) = tape::body(f, cx);
+        let outs = match outputs {
+            Outputs::Each(outs) => outs,
+            Outputs::Value(v) => {
+                whole = Some(v);
+                // only the return type is taken from these
+                vec![quote!(_); f.program.outputs.len()]
+            }
+        };
+        (body, outs, quote!())
+    } else if is_big(&f.program) {
         // in program order: the registers are allocated on it (so no batched trigonometry)
         let regs = Registers::new(&f.program);
         let (body, outs) = statements(f, &regs, Bind::Assign);
@@ -49,6 +62,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         (body, outs.collect(), quote!())
     };
     let (ret, value) = result(f.shape(), &outs, cx);
+    let value = whole.unwrap_or(value);
     if f.shape() == Shape::Ik && refine {
         let refined = format_ident!("{}_refined", f.name);
         let refined_doc = format!(

@@ -5,7 +5,9 @@
 //! `let` per instruction of its [`crate::sym::Program`], named after the model's coordinates
 //! where it can be, generic over the runtime's `Scalar`, without loops, allocation or panics;
 //! a function of more than [`BIG`] instructions assigns a few reused registers instead
-//! (`registers`: rustc's debug information cannot take tens of thousands of nested `let`s).
+//! (`registers`: rustc's debug information cannot take tens of thousands of nested `let`s),
+//! and one of more than [`TAPE`] is data run by the runtime's evaluator (`tape`: rustc
+//! cannot build a million instructions of straight-line code in reasonable time).
 
 mod function;
 mod module;
@@ -13,11 +15,13 @@ mod names;
 mod registers;
 mod result;
 mod signature;
+mod tape;
 mod trig;
 
 pub use function::function;
 pub use module::module;
 pub use registers::BIG;
+pub use tape::{Encoded, TAPE, encode};
 
 /// Formats generated tokens as Rust source (prettyplease).
 pub fn pretty(tokens: &TokenStream) -> Result<String, String> {

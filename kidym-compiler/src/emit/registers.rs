@@ -61,6 +61,17 @@ impl Registers {
     /// Registers for `p`: a slot's register is freed after the instruction that reads it
     /// last (outputs live to the end), and the next value takes the most recently freed.
     pub(super) fn new(p: &Program) -> Self {
+        Self::allocate(p, true)
+    }
+
+    /// Registers for a program whose outputs are stored as soon as they are computed (the
+    /// tape's): an output no later instruction reads frees its register at once.
+    pub(super) fn stored(p: &Program) -> Self {
+        Self::allocate(p, false)
+    }
+
+    /// Registers for `p`, outputs kept to the end or not.
+    fn allocate(p: &Program, outputs_to_end: bool) -> Self {
         const LIVE_TO_END: usize = usize::MAX;
         // index of the last instruction reading each slot; None if no one reads it
         let mut last: Vec<Option<usize>> = vec![None; p.slots as usize];
@@ -69,7 +80,7 @@ impl Registers {
                 last[s as usize] = Some(k);
             }
         }
-        for a in &p.outputs {
+        for a in p.outputs.iter().filter(|_| outputs_to_end) {
             if let Arg::Slot(s) = a {
                 last[*s as usize] = Some(LIVE_TO_END);
             }
@@ -113,9 +124,13 @@ impl Registers {
     }
 
     /// How many registers the function declares.
-    #[cfg(test)]
     pub(super) fn count(&self) -> usize {
         self.names.len()
+    }
+
+    /// The register slot `s`'s value lives in.
+    pub(super) fn of(&self, s: u32) -> u32 {
+        self.of_slot[s as usize]
     }
 
     /// The one statement that declares every register: `let [mut r0, r1, ..]: [S; n];`.
