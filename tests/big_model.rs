@@ -1,10 +1,10 @@
-//! Big models through the macro in a default debug build (issue 9): rustc overflowed its
-//! stack emitting the debug information of one nested `let` per instruction for serial
-//! chains of 32 joints or more. A crate generated under `target/` expands a chain with
-//! `kidym::model!` in the `test` profile (the dev profile: no optimisation, full debug
-//! information for the crate that expands the model), runs its `inverse_dynamics` — whose
-//! code is big enough to be emitted with registers — and the interpreter must agree with it
-//! to the bit.
+//! Big models through the macro in a default debug build (issue 9). A crate generated under
+//! `target/` expands a serial chain with `kidym::model!` in the `test` profile (the dev
+//! profile: no optimisation, full debug information for the crate that expands the model),
+//! runs its `inverse_dynamics`, `mass_matrix` and `coriolis_matrix`, and the interpreter
+//! must agree with each to the bit. At these sizes the functions are table-driven
+//! (`kidym_runtime::tape`, docs/generated-code.md): straight-line code of a million
+//! instructions is more than rustc builds in reasonable time.
 //!
 //! The generated crate shares the workspace's target directory, lock file and profiles, so
 //! the compiler and its dependencies are not built again.
@@ -12,11 +12,12 @@
 mod common;
 
 use common::chain::serial_chain;
+use kidym::compiler::eval::Interpreted;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Joints of the chain the suite compiles (its `inverse_dynamics`: 5 031 instructions).
-const CHECKED: usize = 32;
+/// The functions compared, with their argument groups.
+const FUNCTIONS: [&str; 3] = ["inverse_dynamics", "mass_matrix", "coriolis_matrix"];
 
 /// The workspace's profiles, which the generated crate must repeat to reuse its artifacts.
 const PROFILES: &str = "
@@ -34,7 +35,8 @@ fn state(n: usize) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
     (0.3, f(0.7), f(1.3), f(2.1))
 }
 
-/// Writes the crate that expands a chain of `n` joints and prints its drive values' bits.
+/// Writes the crate that expands a chain of `n` joints and prints the bits of its
+/// inverse dynamics, mass matrix and Coriolis matrix, one number a line.
 fn generated_crate(n: usize) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("big_model_{n}"));
@@ -48,8 +50,10 @@ fn generated_crate(n: usize) -> PathBuf {
     let main = format!(
         "kidym::model!(\"chain.toml\");\n\n\
          fn main() {{\n\
-         let tau = chain{n}::inverse_dynamics({t:?}, &{q:?}, &{qd:?}, &{qdd:?});\n\
-         for x in tau {{ println!(\"{{}}\", x.to_bits()); }}\n}}\n"
+         let (t, q, qd, qdd) = ({t:?}, {q:?}, {qd:?}, {qdd:?});\n\
+         for x in chain{n}::inverse_dynamics(t, &q, &qd, &qdd) {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in chain{n}::mass_matrix(&q).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in chain{n}::coriolis_matrix(&q, &qd).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n}}\n"
     );
     let write = |path: &str, text: &str| {
         let path = dir.join(path);
@@ -67,8 +71,8 @@ fn generated_crate(n: usize) -> PathBuf {
 }
 
 /// Builds and runs the generated crate for a chain of `n` joints; checks its output against
-/// the interpreter's.
-fn compiles_and_agrees(n: usize) {
+/// the interpreter's. `table_driven`: which of [`FUNCTIONS`] must be tapes.
+fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
     let dir = generated_crate(n);
     let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .parent()
@@ -93,31 +97,34 @@ fn compiles_and_agrees(n: usize) {
 
     let model = kidym::compiler::compile("chain.toml", &serial_chain(n))
         .unwrap_or_else(|d| panic!("{}", d.render()));
-    let f = model
-        .function("inverse_dynamics")
-        .expect("inverse dynamics");
-    assert!(
-        f.program.instrs.len() > kidym::compiler::emit::BIG,
-        "{} instructions: emitted with one `let` each, the registers are not tested",
-        f.program.instrs.len()
-    );
+    for (name, tape) in FUNCTIONS.iter().zip(table_driven) {
+        assert_eq!(
+            kidym::compiler::emit::is_table_driven(&model, name),
+            Some(tape),
+            "{name} of {n} joints"
+        );
+    }
+    let interpreted = Interpreted::new(model);
     let (t, q, qd, qdd) = state(n);
-    let inputs: Vec<f64> = [vec![t], q, qd, qdd].concat();
-    let mut expected = vec![0.0; n];
-    f.program.run(&inputs, &mut Vec::new(), &mut expected);
-    let expected: Vec<u64> = expected.iter().map(|x| x.to_bits()).collect();
-    assert_eq!(compiled, expected, "compiled and interpreted drive values");
+    let args: [&[&[f64]]; 3] = [&[&[t], &q, &qd, &qdd], &[&q], &[&q, &qd]];
+    let mut expected = Vec::new();
+    for (name, args) in FUNCTIONS.iter().zip(args) {
+        let values = interpreted.call(name, args).expect("the chain has it");
+        expected.extend(values.iter().map(|x| x.to_bits()));
+    }
+    assert_eq!(compiled.len(), n + 2 * n * n);
+    assert_eq!(compiled, expected, "compiled and interpreted results");
 }
 
+/// 32 joints: its `inverse_dynamics` (5 031 instructions) is over `BIG`, and the model's big
+/// functions are over the budget, so all three are tapes.
 #[test]
 fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
-    compiles_and_agrees(CHECKED);
+    compiles_and_agrees(32, [true; 3]);
 }
 
-/// The issue's requirement, too slow for CI (see docs/generated-code.md):
-/// `cargo test --test big_model -- --ignored`.
+/// The issue's requirement: 200 joints (`coriolis_matrix`: 1.31 million instructions).
 #[test]
-#[ignore]
 fn a_chain_of_200_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
-    compiles_and_agrees(200);
+    compiles_and_agrees(200, [true; 3]);
 }

@@ -17,6 +17,9 @@ pub struct Context<'a> {
     pub runtime: &'a TokenStream,
     /// The model's constants (sizes, the IK hint coordinate, whether IK is refined).
     pub constants: &'a Constants,
+    /// Whether every function of more than `BIG` instructions is table-driven (the model's
+    /// big functions are too many instructions in all for straight-line code).
+    pub tape_every_big: bool,
 }
 
 /// The tokens of one function.
@@ -31,7 +34,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         destructure,
     } = signature(f, cx);
     let mut whole = None;
-    let (body, outs, allow) = if is_tape(&f.program) {
+    let (body, outs, allow) = if is_tape(&f.program, cx.tape_every_big) {
         let (body, outputs) = tape::body(f, cx);
         let outs = match outputs {
             Outputs::Each(outs) => outs,

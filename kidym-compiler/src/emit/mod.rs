@@ -21,7 +21,7 @@ mod trig;
 pub use function::function;
 pub use module::module;
 pub use registers::BIG;
-pub use tape::{Encoded, TAPE, encode};
+pub use tape::{Encoded, MODEL_BUDGET, TAPE, encode, is_table_driven};
 
 /// Formats generated tokens as Rust source (prettyplease).
 pub fn pretty(tokens: &TokenStream) -> Result<String, String> {

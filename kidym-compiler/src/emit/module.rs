@@ -59,6 +59,7 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
     let cx = Context {
         runtime,
         constants: k,
+        tape_every_big: super::tape::tape_every_big(&c.functions),
     };
     let functions = c.functions.iter().map(|f| function(f, &cx));
     // four configurations' dynamics on SIMD lanes: only for code without a branch, which

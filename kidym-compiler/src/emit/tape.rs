@@ -3,14 +3,15 @@
 //!
 //! Straight-line code, even with registers, costs rustc time and memory per instruction:
 //! the Coriolis matrix of a 200-joint chain has 1.3 million. A function of more than
-//! [`TAPE`] instructions is therefore emitted as a byte string of its instructions (in
+//! [`TAPE`] instructions (or of more than [`BIG`] in a model whose big functions have more
+//! than [`MODEL_BUDGET`] in all) is therefore emitted as a byte string of its instructions (in
 //! program order, on the registers of [`super::registers`], so the register file stays
 //! small), a table of its constants and one call of the runtime's evaluator, which runs the
 //! same `Scalar` operations in the same order as the interpreter: the same bits.
 
 use super::function::{Context, float};
 use super::names::ident;
-use super::registers::Registers;
+use super::registers::{BIG, Registers};
 use crate::catalogue::{Function, Shape};
 use crate::sym::{Arg, Func, Instr, Op, Program};
 use kidym_runtime::tape::{Tape, op};
@@ -18,14 +19,32 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 use std::collections::{HashMap, HashSet};
 
-/// Functions with more instructions than this are table-driven. Below it, registers
-/// build faster than a table runs slower is worth (docs/generated-code.md has the
-/// measurements).
+/// Functions with more instructions than this are table-driven.
 pub const TAPE: usize = 16_384;
 
-/// Whether `p` is emitted as a tape.
-pub(super) fn is_tape(p: &Program) -> bool {
-    p.instrs.len() > TAPE
+/// A model whose functions above [`BIG`] have more instructions than this in all makes
+/// every one of them table-driven: rustc builds straight-line code at roughly a
+/// millisecond per instruction in the dev profile (docs/generated-code.md), so the
+/// register form is kept only where its total stays within seconds.
+pub const MODEL_BUDGET: usize = 32_768;
+
+/// Whether the big functions of model `functions` are all table-driven.
+pub(super) fn tape_every_big(functions: &[Function]) -> bool {
+    let big = functions.iter().map(|f| f.program.instrs.len()).filter(|&n| n > BIG);
+    big.sum::<usize>() > MODEL_BUDGET
+}
+
+/// Whether the function `name` of the compiled model `c` is emitted table-driven (`None`
+/// if the model has no such function).
+pub fn is_table_driven(c: &crate::catalogue::Compiled, name: &str) -> Option<bool> {
+    let f = c.function(name)?;
+    Some(is_tape(&f.program, tape_every_big(&c.functions)))
+}
+
+/// Whether `p` is emitted as a tape (`every_big`: as [`tape_every_big`] decided).
+pub(super) fn is_tape(p: &Program, every_big: bool) -> bool {
+    let n = p.instrs.len();
+    n > TAPE || (every_big && n > BIG)
 }
 
 /// A program encoded for `kidym_runtime::tape::run` (owned; [`Encoded::tape`] borrows it).
@@ -236,8 +255,9 @@ pub(super) fn body(f: &Function, cx: &Context<'_>) -> (TokenStream, Outputs) {
     let wide = e.wide;
     let doc = format!(
         " Table-driven: the {} instructions of `{}` are data, run by `tape::run` with the same \
-         operations in the same order as straight-line code (more than {TAPE} instructions \
-         are more than rustc builds in reasonable time as code; docs/generated-code.md).",
+         operations in the same order as straight-line code (straight-line code this \
+         big, in a model this big, is more than rustc builds in reasonable time; \
+         docs/generated-code.md).",
         p.instrs.len(),
         f.name
     );
