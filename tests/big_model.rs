@@ -12,6 +12,7 @@
 mod common;
 
 use common::chain::serial_chain;
+use common::humanoid::{humanoid_joints, humanoid_urdf};
 use kidym::compiler::eval::Interpreted;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -35,25 +36,17 @@ fn state(n: usize) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
     (0.3, f(0.7), f(1.3), f(2.1))
 }
 
-/// Writes the crate that expands a chain of `n` joints and prints the bits of its
-/// inverse dynamics, mass matrix and Coriolis matrix, one number a line.
-fn generated_crate(n: usize) -> PathBuf {
+/// Writes a crate named `name` with `files` (path, text) and its `src/main.rs` `main`
+/// (after the model's expansion) under `target/tmp`; returns its directory.
+fn generated_crate(name: &str, files: &[(&str, String)], main: &str) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("big_model_{n}"));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     std::fs::create_dir_all(dir.join("src")).expect("creates the crate's directory");
     let manifest = format!(
-        "[package]\nname = \"big-model-{n}\"\nversion = \"0.1.0\"\nedition = \"2024\"\npublish = false\n\n\
+        "[package]\nname = \"{}\"\nversion = \"0.1.0\"\nedition = \"2024\"\npublish = false\n\n\
          [dependencies]\nkidym = {{ path = {:?}, default-features = false }}\n\n[workspace]\n{PROFILES}",
+        name.replace('_', "-"),
         root.display().to_string()
-    );
-    let (t, q, qd, qdd) = state(n);
-    let main = format!(
-        "kidym::model!(\"chain.toml\");\n\n\
-         fn main() {{\n\
-         let (t, q, qd, qdd) = ({t:?}, {q:?}, {qd:?}, {qdd:?});\n\
-         for x in chain{n}::inverse_dynamics(t, &q, &qd, &qdd) {{ println!(\"{{}}\", x.to_bits()); }}\n\
-         for x in chain{n}::mass_matrix(&q).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n\
-         for x in chain{n}::coriolis_matrix(&q, &qd).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n}}\n"
     );
     let write = |path: &str, text: &str| {
         let path = dir.join(path);
@@ -63,17 +56,20 @@ fn generated_crate(n: usize) -> PathBuf {
         }
     };
     write("Cargo.toml", &manifest);
-    write("chain.toml", &serial_chain(n));
-    write("src/main.rs", &main);
+    for (path, text) in files {
+        write(path, text);
+    }
+    write(
+        "src/main.rs",
+        &format!("kidym::model!(\"model.toml\");\n\nfn main() {{\n{main}}}\n"),
+    );
     let lock = std::fs::read_to_string(root.join("Cargo.lock")).expect("reads Cargo.lock");
     write("Cargo.lock", &lock);
     dir
 }
 
-/// Builds and runs the generated crate for a chain of `n` joints; checks its output against
-/// the interpreter's. `table_driven`: which of [`FUNCTIONS`] must be tapes.
-fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
-    let dir = generated_crate(n);
+/// Builds and runs the crate in `dir` in the test profile; the numbers it prints, as bits.
+fn build_and_run(dir: &Path) -> Vec<u64> {
     let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .parent()
         .expect("target/tmp is in target/")
@@ -81,21 +77,57 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
     let out = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
         .args(["run", "--quiet", "--offline", "--profile", "test"])
         .env("CARGO_TARGET_DIR", &target)
-        .env("KIDYM_MANIFEST_DIR", &dir)
-        .current_dir(&dir)
+        .env("KIDYM_MANIFEST_DIR", dir)
+        .current_dir(dir)
         .output()
         .expect("cargo runs");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success(),
-        "a chain of {n} joints does not build in the test profile:\n{stderr}"
+        "{} does not build in the test profile:\n{stderr}",
+        dir.display()
     );
-    let compiled: Vec<u64> = String::from_utf8_lossy(&out.stdout)
+    String::from_utf8_lossy(&out.stdout)
         .lines()
         .map(|l| l.parse().expect("the crate prints bits"))
-        .collect();
+        .collect()
+}
 
-    let model = kidym::compiler::compile("chain.toml", &serial_chain(n))
+/// The interpreter's bits of [`FUNCTIONS`] of `model` at [`state`].
+fn interpreted(model: kidym::compiler::Compiled, n: usize) -> Vec<u64> {
+    let interpreted = Interpreted::new(model);
+    let (t, q, qd, qdd) = state(n);
+    let args: [&[&[f64]]; 3] = [&[&[t], &q, &qd, &qdd], &[&q], &[&q, &qd]];
+    let mut expected = Vec::new();
+    for (name, args) in FUNCTIONS.iter().zip(args) {
+        let values = interpreted.call(name, args).expect("every model has it");
+        expected.extend(values.iter().map(|x| x.to_bits()));
+    }
+    expected
+}
+
+/// `main`'s body: prints the bits of [`FUNCTIONS`] of module `m` with `n` coordinates.
+fn printing(m: &str, n: usize) -> String {
+    let (t, q, qd, qdd) = state(n);
+    format!(
+        "let (t, q, qd, qdd) = ({t:?}, {q:?}, {qd:?}, {qdd:?});\n\
+         for x in {m}::inverse_dynamics(t, &q, &qd, &qdd) {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in {m}::mass_matrix(&q).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in {m}::coriolis_matrix(&q, &qd).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n"
+    )
+}
+
+/// Builds and runs the generated crate for a chain of `n` joints; checks its output against
+/// the interpreter's. `table_driven`: which of [`FUNCTIONS`] must be tapes.
+fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
+    let text = serial_chain(n);
+    let dir = generated_crate(
+        &format!("big_model_{n}"),
+        &[("model.toml", text.clone())],
+        &printing(&format!("chain{n}"), n),
+    );
+    let compiled = build_and_run(&dir);
+    let model = kidym::compiler::compile("model.toml", &text)
         .unwrap_or_else(|d| panic!("{}", d.render()));
     for (name, tape) in FUNCTIONS.iter().zip(table_driven) {
         assert_eq!(
@@ -104,16 +136,8 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
             "{name} of {n} joints"
         );
     }
-    let interpreted = Interpreted::new(model);
-    let (t, q, qd, qdd) = state(n);
-    let args: [&[&[f64]]; 3] = [&[&[t], &q, &qd, &qdd], &[&q], &[&q, &qd]];
-    let mut expected = Vec::new();
-    for (name, args) in FUNCTIONS.iter().zip(args) {
-        let values = interpreted.call(name, args).expect("the chain has it");
-        expected.extend(values.iter().map(|x| x.to_bits()));
-    }
     assert_eq!(compiled.len(), n + 2 * n * n);
-    assert_eq!(compiled, expected, "compiled and interpreted results");
+    assert_eq!(compiled, interpreted(model, n), "compiled and interpreted results");
 }
 
 /// 32 joints: its `inverse_dynamics` (5 031 instructions) is over `BIG`, and the model's big
@@ -127,4 +151,24 @@ fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter(
 #[test]
 fn a_chain_of_200_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
     compiles_and_agrees(200, [true; 3]);
+}
+
+/// Issue 10's scale case: the 101-joint humanoid tree (`tests/common/humanoid.rs`) as a
+/// `[model] urdf` model, imported and compiled by the macro, agrees with the interpreter.
+#[test]
+fn a_humanoid_of_101_joints_from_its_urdf_builds_and_agrees_with_the_interpreter() {
+    let n = humanoid_joints(14);
+    let toml = "[model]\nname = \"humanoid\"\nurdf = \"humanoid.urdf\"\n".to_string();
+    let urdf = humanoid_urdf(14);
+    let dir = generated_crate(
+        "big_model_humanoid",
+        &[("model.toml", toml.clone()), ("humanoid.urdf", urdf)],
+        &printing("humanoid", n),
+    );
+    let compiled = build_and_run(&dir);
+    let model = kidym::compiler::compile_in("model.toml", &toml, &dir)
+        .unwrap_or_else(|d| panic!("{}", d.render()));
+    assert_eq!(model.model.dof(), 101);
+    assert_eq!(compiled.len(), n + 2 * n * n);
+    assert_eq!(compiled, interpreted(model, n), "compiled and interpreted results");
 }
