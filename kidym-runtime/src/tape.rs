@@ -149,77 +149,74 @@ fn execute<S: Scalar, const W: usize>(
     let code = tape.code;
     let consts = tape.consts;
     let mut pc = 0;
+    // one flat `match`: one indirect branch per instruction (a nested one per operand kind
+    // cost a second, as unpredictable)
     while pc < code.len() {
-        let opcode = code[pc];
-        let d = index::<W>(code, pc + 1);
-        let a = index::<W>(code, pc + 1 + W);
-        // every instruction reads at least `a`
-        let x = regs[a];
-        // operands after the destination and `a`
-        let mut used = 2;
-        let v = match opcode {
-            op::ADD | op::SUB | op::MUL | op::DIV | op::ATAN2 | op::POW => {
-                used = 3;
-                let y = regs[index::<W>(code, pc + 1 + 2 * W)];
-                match opcode {
-                    op::ADD => x + y,
-                    op::SUB => x - y,
-                    op::MUL => x * y,
-                    op::DIV => x / y,
-                    op::ATAN2 => x.atan2(y),
-                    _ => x.powf(y),
-                }
-            }
-            op::ADD_C | op::SUB_C | op::MUL_C | op::DIV_C => {
-                used = 3;
-                let c = consts[index::<W>(code, pc + 1 + 2 * W)];
-                match opcode {
-                    op::ADD_C => x + c,
-                    op::SUB_C => x - c,
-                    op::MUL_C => x * c,
-                    _ => x / c,
-                }
-            }
-            op::SIN_COS => {
-                // `a` is the cosine's destination here; the angle follows
-                let angle = regs[index::<W>(code, pc + 1 + 2 * W)];
-                let (s, c) = angle.sin_cos();
-                regs[d] = s;
-                regs[a] = c;
+        let at = |k: usize| index::<W>(code, pc + 1 + k * W);
+        let reg = |k: usize| regs[at(k)];
+        macro_rules! two {
+            ($f:expr) => {{
+                let v = $f(reg(1), reg(2));
+                regs[at(0)] = v;
                 pc += 1 + 3 * W;
-                continue;
+            }};
+        }
+        macro_rules! mixed {
+            ($f:expr) => {{
+                let v = $f(reg(1), consts[at(2)]);
+                regs[at(0)] = v;
+                pc += 1 + 3 * W;
+            }};
+        }
+        macro_rules! one {
+            ($f:expr) => {{
+                let v = $f(reg(1));
+                regs[at(0)] = v;
+                pc += 1 + 2 * W;
+            }};
+        }
+        match code[pc] {
+            op::ADD => two!(|x: S, y: S| x + y),
+            op::SUB => two!(|x: S, y: S| x - y),
+            op::MUL => two!(|x: S, y: S| x * y),
+            op::DIV => two!(|x: S, y: S| x / y),
+            op::ATAN2 => two!(|x: S, y: S| x.atan2(y)),
+            op::POW => two!(|x: S, y: S| x.powf(y)),
+            op::ADD_C => mixed!(|x: S, c: f64| x + c),
+            op::SUB_C => mixed!(|x: S, c: f64| x - c),
+            op::MUL_C => mixed!(|x: S, c: f64| x * c),
+            op::DIV_C => mixed!(|x: S, c: f64| x / c),
+            op::SIN_COS => {
+                let (s, c) = reg(2).sin_cos();
+                let (ds, dc) = (at(0), at(1));
+                regs[ds] = s;
+                regs[dc] = c;
+                pc += 1 + 3 * W;
             }
             op::SELECT => {
-                // `x` is the condition
-                let (t, f) = (
-                    index::<W>(code, pc + 1 + 2 * W),
-                    index::<W>(code, pc + 1 + 3 * W),
-                );
-                used = 4;
-                if x.value() > 0.0 { regs[t] } else { regs[f] }
+                let v = if reg(1).value() > 0.0 { reg(2) } else { reg(3) };
+                regs[at(0)] = v;
+                pc += 1 + 4 * W;
             }
             op::STORE => {
-                outputs[d] = x;
+                outputs[at(0)] = reg(1);
                 pc += 1 + 2 * W;
-                continue;
             }
-            op::NEG => -x,
-            op::SIN => x.sin(),
-            op::COS => x.cos(),
-            op::TAN => x.tan(),
-            op::ASIN => x.asin(),
-            op::ACOS => x.acos(),
-            op::ATAN => x.atan(),
-            op::SQRT => x.sqrt(),
-            op::ROOT_OF_SQUARE => x.root_of_square(),
-            op::EXP => x.exp(),
-            op::LN => x.ln(),
-            op::ABS => x.abs(),
-            op::SIGN => x.sign(),
-            _ => panic!("opcode {opcode} is not a tape instruction"),
-        };
-        regs[d] = v;
-        pc += 1 + used * W;
+            op::NEG => one!(|x: S| -x),
+            op::SIN => one!(S::sin),
+            op::COS => one!(S::cos),
+            op::TAN => one!(S::tan),
+            op::ASIN => one!(S::asin),
+            op::ACOS => one!(S::acos),
+            op::ATAN => one!(S::atan),
+            op::SQRT => one!(S::sqrt),
+            op::ROOT_OF_SQUARE => one!(S::root_of_square),
+            op::EXP => one!(S::exp),
+            op::LN => one!(S::ln),
+            op::ABS => one!(S::abs),
+            op::SIGN => one!(S::sign),
+            opcode => panic!("opcode {opcode} is not a tape instruction"),
+        }
     }
 }
 
