@@ -2,7 +2,8 @@
 //! `tests/common/humanoid.rs`), the target being under 2 s through the CLI. In one
 //! run: `kidym::compiler::urdf::import` (URDF → model text), `kidym::compiler::compile`
 //! (model text → every generated function's program) at 31 and 101 joints, and both
-//! together at 101 — so the ratio of the two sizes shows the growth.
+//! together at 101 — so the ratio of the two sizes shows the growth — and the emission of
+//! the 101-joint module's tokens, the rest of what `kidym::model!` does.
 //!
 //! `cargo bench --bench scale` (add `-- --warm-up-time 1 --measurement-time 5` for a
 //! quicker run).
@@ -44,6 +45,13 @@ fn scale(c: &mut Criterion) {
         if limbs == 14 {
             group.bench_function(format!("import_and_compile_{n}_joints"), |b| {
                 b.iter(|| compile(&import(black_box(&urdf))));
+            });
+            // what `kidym::model!` does besides: the module's tokens (tapes included)
+            let compiled = compile(&model);
+            let runtime: kidym::compiler::emit::TokenStream =
+                "::kidym::runtime".parse().expect("a path");
+            group.bench_function(format!("emit_{n}_joints"), |b| {
+                b.iter(|| kidym::compiler::emit::module(black_box(&compiled), None, &runtime));
             });
         }
     }

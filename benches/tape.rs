@@ -41,7 +41,11 @@ impl Taped {
 
 fn bench(c: &mut Criterion) {
     let text = include_str!("data/chain12.toml");
-    assert_eq!(text, serial_chain(N), "benches/data/chain12.toml is serial_chain(12)");
+    assert_eq!(
+        text,
+        serial_chain(N),
+        "benches/data/chain12.toml is serial_chain(12)"
+    );
     let model = kidym::compiler::compile("chain12.toml", text).expect("the chain compiles");
     // the macro's forms: `let` and registers, not tapes
     for name in ["inverse_dynamics", "coriolis_matrix"] {
@@ -60,7 +64,10 @@ fn bench(c: &mut Criterion) {
         let s = chain12::inverse_dynamics(*t, &arr(q), &arr(qd), &arr(qdd));
         let inputs: Vec<f64> = [vec![*t], q.clone(), qd.clone(), qdd.clone()].concat();
         id.run(&inputs, &mut regs, &mut out);
-        assert_eq!(s.map(f64::to_bits)[..], out[..N].iter().map(|x| x.to_bits()).collect::<Vec<_>>()[..]);
+        assert_eq!(
+            s.map(f64::to_bits)[..],
+            out[..N].iter().map(|x| x.to_bits()).collect::<Vec<_>>()[..]
+        );
     }
     let mut group = c.benchmark_group("tape_vs_straight_line");
     let mut k = 0;
@@ -87,7 +94,10 @@ fn bench(c: &mut Criterion) {
         });
     });
     let jet = |x: f64| Jet::new(x, 0.5 * x, -0.25 * x);
-    let jets: Vec<Vec<Jet>> = inputs.iter().map(|v| v.iter().map(|&x| jet(x)).collect()).collect();
+    let jets: Vec<Vec<Jet>> = inputs
+        .iter()
+        .map(|v| v.iter().map(|&x| jet(x)).collect())
+        .collect();
     let arr_j = |v: &[Jet], k: usize| -> [Jet; N] { core::array::from_fn(|i| v[1 + k * N + i]) };
     let mut jregs = vec![Jet::cst(0.0); id.encoded.registers];
     let mut jout = vec![Jet::cst(0.0); N];
@@ -105,7 +115,10 @@ fn bench(c: &mut Criterion) {
             jout[0]
         });
     });
-    let qqd: Vec<Vec<f64>> = states.iter().map(|(_, q, qd, _)| [q.clone(), qd.clone()].concat()).collect();
+    let qqd: Vec<Vec<f64>> = states
+        .iter()
+        .map(|(_, q, qd, _)| [q.clone(), qd.clone()].concat())
+        .collect();
     group.bench_function("coriolis_matrix_12_straight_line", |b| {
         b.iter(|| {
             j = (j + 1) % qqd.len();

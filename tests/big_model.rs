@@ -127,8 +127,8 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
         &printing(&format!("chain{n}"), n),
     );
     let compiled = build_and_run(&dir);
-    let model = kidym::compiler::compile("model.toml", &text)
-        .unwrap_or_else(|d| panic!("{}", d.render()));
+    let model =
+        kidym::compiler::compile("model.toml", &text).unwrap_or_else(|d| panic!("{}", d.render()));
     for (name, tape) in FUNCTIONS.iter().zip(table_driven) {
         assert_eq!(
             kidym::compiler::emit::is_table_driven(&model, name),
@@ -137,7 +137,11 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
         );
     }
     assert_eq!(compiled.len(), n + 2 * n * n);
-    assert_eq!(compiled, interpreted(model, n), "compiled and interpreted results");
+    assert_eq!(
+        compiled,
+        interpreted(model, n),
+        "compiled and interpreted results"
+    );
 }
 
 /// 32 joints: its `inverse_dynamics` (5 031 instructions) is over `BIG`, and the model's big
@@ -170,5 +174,9 @@ fn a_humanoid_of_101_joints_from_its_urdf_builds_and_agrees_with_the_interpreter
         .unwrap_or_else(|d| panic!("{}", d.render()));
     assert_eq!(model.model.dof(), 101);
     assert_eq!(compiled.len(), n + 2 * n * n);
-    assert_eq!(compiled, interpreted(model, n), "compiled and interpreted results");
+    assert_eq!(
+        compiled,
+        interpreted(model, n),
+        "compiled and interpreted results"
+    );
 }

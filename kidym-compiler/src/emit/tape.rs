@@ -30,7 +30,10 @@ pub const MODEL_BUDGET: usize = 32_768;
 
 /// Whether the big functions of model `functions` are all table-driven.
 pub(super) fn tape_every_big(functions: &[Function]) -> bool {
-    let big = functions.iter().map(|f| f.program.instrs.len()).filter(|&n| n > BIG);
+    let big = functions
+        .iter()
+        .map(|f| f.program.instrs.len())
+        .filter(|&n| n > BIG);
     big.sum::<usize>() > MODEL_BUDGET
 }
 

@@ -149,7 +149,11 @@ fn a_program_with_many_constants_has_wide_indices_and_agrees() {
     let s = g.sum(terms);
     let p = g.lower("f", &[g.var_id("x").unwrap()], &[s]).unwrap();
     let enc = encode(&p);
-    assert!(enc.wide && enc.consts.len() > 65_535, "{}", enc.consts.len());
+    assert!(
+        enc.wide && enc.consts.len() > 65_535,
+        "{}",
+        enc.consts.len()
+    );
     let (want, got) = both(&p, &[0.7]);
     assert_eq!(f64_bits(&got), f64_bits(&want));
 }
