@@ -144,7 +144,7 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
     );
 }
 
-/// 32 joints: its `inverse_dynamics` (5 031 instructions) is over `BIG`, and the model's big
+/// 32 joints: its `inverse_dynamics` (~5 000 instructions) is over `BIG`, and the model's big
 /// functions are over the budget, so all three are tapes.
 #[test]
 fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
