@@ -1,5 +1,5 @@
 //! Run time of the table-driven form against straight-line code, in one run: a 12-joint
-//! serial chain's `inverse_dynamics` (1 900 instructions, the `let` form) and
+//! serial chain's `inverse_dynamics` (under `BIG`: the `let` form) and
 //! `coriolis_matrix` (the register form) as `kidym::model!` generates them, and the same
 //! programs encoded as tapes (`kidym::compiler::emit::encode`) run by
 //! `kidym::runtime::tape::run` — the evaluator generated code calls for big functions — on
