@@ -1,10 +1,10 @@
-//! Big models through the macro in a default debug build (issue 9): rustc overflowed its
-//! stack emitting the debug information of one nested `let` per instruction for serial
-//! chains of 32 joints or more. A crate generated under `target/` expands a chain with
-//! `kidym::model!` in the `test` profile (the dev profile: no optimisation, full debug
-//! information for the crate that expands the model), runs its `inverse_dynamics` — whose
-//! code is big enough to be emitted with registers — and the interpreter must agree with it
-//! to the bit.
+//! Big models through the macro in a default debug build (issue 9). A crate generated under
+//! `target/` expands a serial chain with `kidym::model!` in the `test` profile (the dev
+//! profile: no optimisation, full debug information for the crate that expands the model),
+//! runs its `inverse_dynamics`, `mass_matrix` and `coriolis_matrix`, and the interpreter
+//! must agree with each to the bit. At these sizes the functions are table-driven
+//! (`kidym_runtime::tape`, docs/generated-code.md): straight-line code of a million
+//! instructions is more than rustc builds in reasonable time.
 //!
 //! The generated crate shares the workspace's target directory, lock file and profiles, so
 //! the compiler and its dependencies are not built again.
@@ -12,11 +12,13 @@
 mod common;
 
 use common::chain::serial_chain;
+use common::humanoid::{humanoid_joints, humanoid_urdf};
+use kidym::compiler::eval::Interpreted;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Joints of the chain the suite compiles (its `inverse_dynamics`: 5 031 instructions).
-const CHECKED: usize = 32;
+/// The functions compared, with their argument groups.
+const FUNCTIONS: [&str; 3] = ["inverse_dynamics", "mass_matrix", "coriolis_matrix"];
 
 /// The workspace's profiles, which the generated crate must repeat to reuse its artifacts.
 const PROFILES: &str = "
@@ -34,22 +36,17 @@ fn state(n: usize) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
     (0.3, f(0.7), f(1.3), f(2.1))
 }
 
-/// Writes the crate that expands a chain of `n` joints and prints its drive values' bits.
-fn generated_crate(n: usize) -> PathBuf {
+/// Writes a crate named `name` with `files` (path, text) and its `src/main.rs` `main`
+/// (after the model's expansion) under `target/tmp`; returns its directory.
+fn generated_crate(name: &str, files: &[(&str, String)], main: &str) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("big_model_{n}"));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     std::fs::create_dir_all(dir.join("src")).expect("creates the crate's directory");
     let manifest = format!(
-        "[package]\nname = \"big-model-{n}\"\nversion = \"0.1.0\"\nedition = \"2024\"\npublish = false\n\n\
+        "[package]\nname = \"{}\"\nversion = \"0.1.0\"\nedition = \"2024\"\npublish = false\n\n\
          [dependencies]\nkidym = {{ path = {:?}, default-features = false }}\n\n[workspace]\n{PROFILES}",
+        name.replace('_', "-"),
         root.display().to_string()
-    );
-    let (t, q, qd, qdd) = state(n);
-    let main = format!(
-        "kidym::model!(\"chain.toml\");\n\n\
-         fn main() {{\n\
-         let tau = chain{n}::inverse_dynamics({t:?}, &{q:?}, &{qd:?}, &{qdd:?});\n\
-         for x in tau {{ println!(\"{{}}\", x.to_bits()); }}\n}}\n"
     );
     let write = |path: &str, text: &str| {
         let path = dir.join(path);
@@ -59,17 +56,20 @@ fn generated_crate(n: usize) -> PathBuf {
         }
     };
     write("Cargo.toml", &manifest);
-    write("chain.toml", &serial_chain(n));
-    write("src/main.rs", &main);
+    for (path, text) in files {
+        write(path, text);
+    }
+    write(
+        "src/main.rs",
+        &format!("kidym::model!(\"model.toml\");\n\nfn main() {{\n{main}}}\n"),
+    );
     let lock = std::fs::read_to_string(root.join("Cargo.lock")).expect("reads Cargo.lock");
     write("Cargo.lock", &lock);
     dir
 }
 
-/// Builds and runs the generated crate for a chain of `n` joints; checks its output against
-/// the interpreter's.
-fn compiles_and_agrees(n: usize) {
-    let dir = generated_crate(n);
+/// Builds and runs the crate in `dir` in the test profile; the numbers it prints, as bits.
+fn build_and_run(dir: &Path) -> Vec<u64> {
     let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .parent()
         .expect("target/tmp is in target/")
@@ -77,47 +77,106 @@ fn compiles_and_agrees(n: usize) {
     let out = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
         .args(["run", "--quiet", "--offline", "--profile", "test"])
         .env("CARGO_TARGET_DIR", &target)
-        .env("KIDYM_MANIFEST_DIR", &dir)
-        .current_dir(&dir)
+        .env("KIDYM_MANIFEST_DIR", dir)
+        .current_dir(dir)
         .output()
         .expect("cargo runs");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success(),
-        "a chain of {n} joints does not build in the test profile:\n{stderr}"
+        "{} does not build in the test profile:\n{stderr}",
+        dir.display()
     );
-    let compiled: Vec<u64> = String::from_utf8_lossy(&out.stdout)
+    String::from_utf8_lossy(&out.stdout)
         .lines()
         .map(|l| l.parse().expect("the crate prints bits"))
-        .collect();
-
-    let model = kidym::compiler::compile("chain.toml", &serial_chain(n))
-        .unwrap_or_else(|d| panic!("{}", d.render()));
-    let f = model
-        .function("inverse_dynamics")
-        .expect("inverse dynamics");
-    assert!(
-        f.program.instrs.len() > kidym::compiler::emit::BIG,
-        "{} instructions: emitted with one `let` each, the registers are not tested",
-        f.program.instrs.len()
-    );
-    let (t, q, qd, qdd) = state(n);
-    let inputs: Vec<f64> = [vec![t], q, qd, qdd].concat();
-    let mut expected = vec![0.0; n];
-    f.program.run(&inputs, &mut Vec::new(), &mut expected);
-    let expected: Vec<u64> = expected.iter().map(|x| x.to_bits()).collect();
-    assert_eq!(compiled, expected, "compiled and interpreted drive values");
+        .collect()
 }
 
+/// The interpreter's bits of [`FUNCTIONS`] of `model` at [`state`].
+fn interpreted(model: kidym::compiler::Compiled, n: usize) -> Vec<u64> {
+    let interpreted = Interpreted::new(model);
+    let (t, q, qd, qdd) = state(n);
+    let args: [&[&[f64]]; 3] = [&[&[t], &q, &qd, &qdd], &[&q], &[&q, &qd]];
+    let mut expected = Vec::new();
+    for (name, args) in FUNCTIONS.iter().zip(args) {
+        let values = interpreted.call(name, args).expect("every model has it");
+        expected.extend(values.iter().map(|x| x.to_bits()));
+    }
+    expected
+}
+
+/// `main`'s body: prints the bits of [`FUNCTIONS`] of module `m` with `n` coordinates.
+fn printing(m: &str, n: usize) -> String {
+    let (t, q, qd, qdd) = state(n);
+    format!(
+        "let (t, q, qd, qdd) = ({t:?}, {q:?}, {qd:?}, {qdd:?});\n\
+         for x in {m}::inverse_dynamics(t, &q, &qd, &qdd) {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in {m}::mass_matrix(&q).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n\
+         for x in {m}::coriolis_matrix(&q, &qd).as_flattened() {{ println!(\"{{}}\", x.to_bits()); }}\n"
+    )
+}
+
+/// Builds and runs the generated crate for a chain of `n` joints; checks its output against
+/// the interpreter's. `table_driven`: which of [`FUNCTIONS`] must be tapes.
+fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
+    let text = serial_chain(n);
+    let dir = generated_crate(
+        &format!("big_model_{n}"),
+        &[("model.toml", text.clone())],
+        &printing(&format!("chain{n}"), n),
+    );
+    let compiled = build_and_run(&dir);
+    let model =
+        kidym::compiler::compile("model.toml", &text).unwrap_or_else(|d| panic!("{}", d.render()));
+    for (name, tape) in FUNCTIONS.iter().zip(table_driven) {
+        assert_eq!(
+            kidym::compiler::emit::is_table_driven(&model, name),
+            Some(tape),
+            "{name} of {n} joints"
+        );
+    }
+    assert_eq!(compiled.len(), n + 2 * n * n);
+    assert_eq!(
+        compiled,
+        interpreted(model, n),
+        "compiled and interpreted results"
+    );
+}
+
+/// 32 joints: its `inverse_dynamics` (~5 000 instructions) is over `BIG`, and the model's big
+/// functions are over the budget, so all three are tapes.
 #[test]
 fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
-    compiles_and_agrees(CHECKED);
+    compiles_and_agrees(32, [true; 3]);
 }
 
-/// The issue's requirement, too slow for CI (see docs/generated-code.md):
-/// `cargo test --test big_model -- --ignored`.
+/// The issue's requirement: 200 joints (`coriolis_matrix`: 1.31 million instructions).
 #[test]
-#[ignore]
 fn a_chain_of_200_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
-    compiles_and_agrees(200);
+    compiles_and_agrees(200, [true; 3]);
+}
+
+/// Issue 10's scale case: the 101-joint humanoid tree (`tests/common/humanoid.rs`) as a
+/// `[model] urdf` model, imported and compiled by the macro, agrees with the interpreter.
+#[test]
+fn a_humanoid_of_101_joints_from_its_urdf_builds_and_agrees_with_the_interpreter() {
+    let n = humanoid_joints(14);
+    let toml = "[model]\nname = \"humanoid\"\nurdf = \"humanoid.urdf\"\n".to_string();
+    let urdf = humanoid_urdf(14);
+    let dir = generated_crate(
+        "big_model_humanoid",
+        &[("model.toml", toml.clone()), ("humanoid.urdf", urdf)],
+        &printing("humanoid", n),
+    );
+    let compiled = build_and_run(&dir);
+    let model = kidym::compiler::compile_in("model.toml", &toml, &dir)
+        .unwrap_or_else(|d| panic!("{}", d.render()));
+    assert_eq!(model.model.dof(), 101);
+    assert_eq!(compiled.len(), n + 2 * n * n);
+    assert_eq!(
+        compiled,
+        interpreted(model, n),
+        "compiled and interpreted results"
+    );
 }

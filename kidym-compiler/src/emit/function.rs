@@ -4,6 +4,7 @@ use super::names::{Locals, Names};
 use super::registers::{Registers, is_big};
 use super::result::result;
 use super::signature::{Signature, signature};
+use super::tape::{self, Outputs, is_tape};
 use super::trig::{Step, schedule};
 use crate::catalogue::{Constants, Function, Shape};
 use crate::sym::{Arg, Op};
@@ -16,6 +17,9 @@ pub struct Context<'a> {
     pub runtime: &'a TokenStream,
     /// The model's constants (sizes, the IK hint coordinate, whether IK is refined).
     pub constants: &'a Constants,
+    /// Whether every function of more than `BIG` instructions is table-driven (the model's
+    /// big functions are too many instructions in all for straight-line code).
+    pub tape_every_big: bool,
 }
 
 /// The tokens of one function.
@@ -29,7 +33,19 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         params,
         destructure,
     } = signature(f, cx);
-    let (body, outs, allow) = if is_big(&f.program) {
+    let mut whole = None;
+    let (body, outs, allow) = if is_tape(&f.program, cx.tape_every_big) {
+        let (body, outputs) = tape::body(f, cx);
+        let outs = match outputs {
+            Outputs::Each(outs) => outs,
+            Outputs::Value(v) => {
+                whole = Some(v);
+                // only the return type is taken from these
+                vec![quote!(_); f.program.outputs.len()]
+            }
+        };
+        (body, outs, quote!())
+    } else if is_big(&f.program) {
         // in program order: the registers are allocated on it (so no batched trigonometry)
         let regs = Registers::new(&f.program);
         let (body, outs) = statements(f, &regs, Bind::Assign);
@@ -49,6 +65,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         (body, outs.collect(), quote!())
     };
     let (ret, value) = result(f.shape(), &outs, cx);
+    let value = whole.unwrap_or(value);
     if f.shape() == Shape::Ik && refine {
         let refined = format_ident!("{}_refined", f.name);
         let refined_doc = format!(
