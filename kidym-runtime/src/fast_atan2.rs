@@ -32,7 +32,8 @@ const P: [f64; 13] = [
     -0.009240823931354782,
 ];
 
-/// The offsets 0, π/4, π/2 (for `x ≥ 0`) and π, 3π/4, π/2 (for `x < 0`): leading parts.
+/// The offsets 0, π/4, π/2 (for `x ≥ 0`) and π, 3π/4, π/2 (for `x < 0`): leading parts
+/// (the last equals the third).
 const OFFSET_HI: [f64; 6] = [
     0.0,
     core::f64::consts::FRAC_PI_4,
@@ -52,23 +53,38 @@ const OFFSET_LO: [f64; 6] = [
     6.123_233_995_736_766e-17,
 ];
 
-/// `atan2(y, x)` in [−π, π], within 2 ulp of `libm::atan2` (which handles the special cases).
-#[inline]
-pub fn atan2(y: f64, x: f64) -> f64 {
+/// Whether the kernel handles `(y, x)`: `|x| + |y|` positive and below 10³⁰⁰ (NaN fails
+/// both comparisons; zeros, infinities and huge arguments fail one).
+#[inline(always)]
+fn in_range(y: f64, x: f64) -> bool {
+    let sum = x.abs() + y.abs();
+    sum > 0.0 && sum < 1e300
+}
+
+/// The sign bit of an `f64`.
+const SIGN: u64 = 1 << 63;
+
+/// `atan2(y, x)` for arguments [`in_range`], without a branch (garbage, not UB, beyond): the
+/// reduction, offset and signs by selects and sign-bit flips, so that [`atan2_n`]'s loop
+/// over its arguments becomes SIMD lanes.
+#[inline(always)]
+fn kernel(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
-    let sum = ax + ay;
-    // NaN fails both comparisons; zeros, infinities and huge arguments fail one
-    if !(sum > 0.0 && sum < 1e300) {
-        return libm::atan2(y, x);
-    }
     let small = ay <= 0.5 * ax;
     let large = ax <= 0.5 * ay;
-    let (num, den, k) = if small {
-        (ay, ax, 0)
+    let num = if small {
+        ay
     } else if large {
-        (-ax, ay, 2)
+        -ax
     } else {
-        (ay - ax, ay + ax, 1)
+        ay - ax
+    };
+    let den = if small {
+        ax
+    } else if large {
+        ay
+    } else {
+        ay + ax
     };
     let t = num / den;
     let z = t * t;
@@ -77,18 +93,64 @@ pub fn atan2(y: f64, x: f64) -> f64 {
         p = p * z + c;
     }
     let atan_t = t + t * z * p;
-    // x < 0 (and −0.0): π − (offset + atan t)
+    // x < 0 (and −0.0): π − (offset + atan t). The offsets by selects, not a load from an
+    // index that SIMD lanes would have to gather; negations as sign-bit flips (`-v` is
+    // exactly that), by the sign bits of x and then y.
     let negative_x = x.is_sign_negative();
-    let k = k + if negative_x { 3 } else { 0 };
-    let s = if negative_x { -atan_t } else { atan_t };
-    let r = OFFSET_HI[k] + (OFFSET_LO[k] + s);
-    if y.is_sign_negative() { -r } else { r }
+    let (hi, lo) = if small {
+        if negative_x {
+            (OFFSET_HI[3], OFFSET_LO[3])
+        } else {
+            (OFFSET_HI[0], OFFSET_LO[0])
+        }
+    } else if large {
+        (OFFSET_HI[2], OFFSET_LO[2])
+    } else if negative_x {
+        (OFFSET_HI[4], OFFSET_LO[4])
+    } else {
+        (OFFSET_HI[1], OFFSET_LO[1])
+    };
+    let s = f64::from_bits(atan_t.to_bits() ^ (x.to_bits() & SIGN));
+    let r = hi + (lo + s);
+    f64::from_bits(r.to_bits() ^ (y.to_bits() & SIGN))
+}
+
+/// `atan2(y, x)` in [−π, π], within 2 ulp of `libm::atan2` (which handles the special
+/// cases); the same bits as one lane of [`atan2_n`].
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    if !in_range(y, x) {
+        return libm::atan2(y, x);
+    }
+    kernel(y, x)
+}
+
+/// `atan2(y[i], x[i])` of `N` pairs, each the same bits as [`atan2`] of it: one branch-free
+/// loop the compiler vectorises, then `libm` for any pair out of the kernel's range.
+#[inline]
+pub fn atan2_n<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
+    let mut r = [0.0; N];
+    for ((r, &y), &x) in r.iter_mut().zip(&y).zip(&x) {
+        *r = kernel(y, x);
+    }
+    // `|` rather than `||`: one pass, no early exit to get in the way of vectorising
+    if y.iter()
+        .zip(&x)
+        .fold(false, |any, (&y, &x)| any | !in_range(y, x))
+    {
+        for ((r, &y), &x) in r.iter_mut().zip(&y).zip(&x) {
+            if !in_range(y, x) {
+                *r = libm::atan2(y, x);
+            }
+        }
+    }
+    r
 }
 
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::atan2;
+    use super::{atan2, atan2_n};
     use std::eprintln;
 
     /// Distance in units in the last place between two finite `f64` of the same sign.
@@ -162,5 +224,40 @@ mod tests {
         assert_eq!(atan2(-0.0, 2.0).to_bits(), (-0.0f64).to_bits());
         assert_eq!(atan2(0.0, -2.0), core::f64::consts::PI);
         assert_eq!(atan2(-0.0, -2.0), -core::f64::consts::PI);
+    }
+    #[test]
+    fn every_lane_of_atan2_n_is_atan2_bit_for_bit() {
+        let mut rng = Rng(0xA7A2_0000_0000_0001);
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::INFINITY,
+            f64::NAN,
+            1e308,
+            -1e-310,
+        ];
+        for round in 0..20_000 {
+            let mut y: [f64; 7] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
+            let mut x: [f64; 7] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
+            // some rounds carry a special case in one lane, which goes to libm alone
+            if round % 5 == 0 {
+                y[round % 7] = specials[round / 5 % 8];
+                x[(round + 3) % 7] = specials[round / 40 % 8];
+            }
+            let lanes = atan2_n(y, x);
+            for i in 0..7 {
+                let one = atan2(y[i], x[i]);
+                assert!(
+                    lanes[i].to_bits() == one.to_bits() || (lanes[i].is_nan() && one.is_nan()),
+                    "atan2({}, {}): lane {} vs {}",
+                    y[i],
+                    x[i],
+                    lanes[i],
+                    one
+                );
+            }
+        }
     }
 }

@@ -60,6 +60,18 @@ pub trait Scalar:
     fn atan(self) -> Self;
     /// Four-quadrant arctangent of `self / x`, in (−π, π].
     fn atan2(self, x: Self) -> Self;
+    /// `atan2(y[i], x[i])` of `N` pairs, computed together: generated code computes all the
+    /// angles whose inputs are ready in one call, which `f64` runs as SIMD lanes. Each
+    /// result is the same as [`Scalar::atan2`] of its pair, bit for bit.
+    #[inline(always)]
+    fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
+        let mut i = 0;
+        y.map(|y| {
+            let r = y.atan2(x[i]);
+            i += 1;
+            r
+        })
+    }
     /// Square root.
     fn sqrt(self) -> Self;
     /// Exponential.
@@ -168,6 +180,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn atan2(self, x: Self) -> Self {
         crate::fast_atan2::atan2(self, x)
+    }
+    #[inline(always)]
+    fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
+        crate::fast_atan2::atan2_n(y, x)
     }
     #[inline(always)]
     fn sqrt(self) -> Self {

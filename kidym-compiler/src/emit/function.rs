@@ -43,6 +43,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         let body = schedule(&f.program).into_iter().map(|step| match step {
             Step::One(k) => instr(&f.program.instrs[k], &names, Bind::Let),
             Step::SinCos(members) => sin_cos_batch(&f.program, &members, &names),
+            Step::Atan2(members) => atan2_batch(&f.program, &members, &names),
         });
         let body = quote!(#(#body)*);
         let outs = f.program.outputs.iter().map(|&a| names.operand(a));
@@ -173,6 +174,15 @@ fn sin_cos_batch(p: &crate::sym::Program, members: &[usize], names: &Names) -> T
         .unzip();
     let angles = ins.map(|i| names.operand(i.a));
     quote!(let ([#(#sines),*], [#(#cosines),*]) = S::sin_cos_n([#(#angles),*]);)
+}
+
+/// The arctangents `members` as one batched call.
+fn atan2_batch(p: &crate::sym::Program, members: &[usize], names: &Names) -> TokenStream {
+    let ins = members.iter().map(|&k| &p.instrs[k]);
+    let angles = ins.clone().map(|i| names.slot(i.dst));
+    let ys = ins.clone().map(|i| names.operand(i.a));
+    let xs = ins.map(|i| names.operand(i.b));
+    quote!(let [#(#angles),*] = S::atan2_n([#(#ys),*], [#(#xs),*]);)
 }
 
 /// A float literal in its shortest round-trip form (always with a `.` or an exponent).

@@ -45,25 +45,29 @@ pub(super) fn result(
         Shape::Jacobian => (quote!([[S; #dof]; 6]), rows(outs, dims.dof)),
         Shape::Matrix => (quote!([[S; #dof]; #dof]), rows(outs, dims.dof)),
         Shape::Ik if !refine => {
-            let finish = ik_finish(runtime, outs, &quote!(hint), Refine::No);
+            let finish = ik_finish(runtime, outs, &quote!(hint), Refine::No, false);
             (quote!(Result<[S; 6], #runtime::ik::IkError>), finish)
         }
         // Refined: the straight-line code reports what Newton did; a wrapper drops it.
         Shape::Ik => (
             quote!(Result<([S; 6], #runtime::ik::Refinement), #runtime::ik::IkError>),
-            ik_finish(runtime, outs, &quote!(hint), Refine::Reported),
+            ik_finish(runtime, outs, &quote!(hint), Refine::Reported, false),
         ),
+        // One pose for all configurations: checked once, then each one finished.
         Shape::IkAll => {
             let per = Shape::Ik.outputs(dims);
             let items = outs.chunks(per).enumerate().map(|(k, c)| {
                 let k = Literal::usize_unsuffixed(k);
                 let how = if refine { Refine::Silent } else { Refine::No };
-                ik_finish(runtime, c, &quote!(&hints[#k]), how)
+                ik_finish(runtime, c, &quote!(&hints[#k]), how, true)
             });
             let n = Literal::usize_unsuffixed(dims.configurations);
             (
                 quote!([Result<[S; 6], #runtime::ik::IkError>; #n]),
-                quote!([#(#items),*]),
+                quote!(match #runtime::ik::check_pose(pose) {
+                    Err(e) => [Err(e); #n],
+                    Ok(()) => [#(#items),*],
+                }),
             )
         }
         Shape::MotionPose => {
@@ -130,15 +134,18 @@ enum Refine {
     Silent,
 }
 
-/// `finish` (and Newton refinement) of one configuration's raw outputs.
+/// `finish` (and Newton refinement) of one configuration's raw outputs; `finish_checked`
+/// where `ik_all` checked the pose before.
 fn ik_finish(
     runtime: &TokenStream,
     raw: &[TokenStream],
     hint: &TokenStream,
     how: Refine,
+    checked: bool,
 ) -> TokenStream {
     let solution = fields(&quote!(#runtime::ik::ClosedForm), &CLOSED_FORM, raw);
-    let finish = quote!(#runtime::ik::finish(&#solution, pose, &RANGES, #hint, IK_REACH_TOLERANCE));
+    let f = format_ident!("{}", if checked { "finish_checked" } else { "finish" });
+    let finish = quote!(#runtime::ik::#f(&#solution, pose, &RANGES, #hint, IK_REACH_TOLERANCE));
     let refined = quote!(#finish.and_then(|q| #runtime::ik::refine(q, pose, |q| forward_kinematics(q), |q| jacobian(q), MAX_ITERATIONS, &RANGES, #hint)));
     match how {
         Refine::No => finish,

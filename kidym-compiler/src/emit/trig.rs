@@ -1,16 +1,20 @@
-//! Where a generated function computes its sines and cosines: every `sin_cos`, `sin` or
-//! `cos` whose angle can be ready at the same point goes into one batched `S::sin_cos_n`
-//! call, which `f64` runs as SIMD lanes (`kidym_runtime::Scalar::sin_cos_n`; a lone `sin`
-//! or `cos` drops the other half of its lane).
+//! Where a generated function computes its sines, cosines and arctangents: every `sin_cos`,
+//! `sin` or `cos` whose angle can be ready at the same point goes into one batched
+//! `S::sin_cos_n` call, and every `atan2` likewise into one `S::atan2_n`, which `f64` runs
+//! as SIMD lanes (`kidym_runtime::Scalar::sin_cos_n`, `Scalar::atan2_n`; a lone `sin` or
+//! `cos` drops the other half of its lane).
 //!
-//! The trigonometric level of an instruction is the number of sines and cosines on its
-//! longest dependency chain (one counts itself): the angles of level 1 depend on no sine,
-//! those of level 2 on level-1 sines only, and so on. All of one level form one
-//! batch, placed where the first of them is reached in the program's order, after the
-//! instructions its members' angles need (hoisted there). Every other instruction keeps its
-//! order. Reordering is safe because the program is in single assignment (one slot per
-//! value) and has no side effects; results are the same bits because each lane of
-//! `sin_cos_n` is `sin_cos` of its angle.
+//! The transcendental level of an instruction is the number of sines, cosines and
+//! arctangents on its longest dependency chain (one counts itself): the batched calls of
+//! level 1 depend on none, those of level 2 on level-1 results only, and so on. All the
+//! sines and cosines of one level form one batch, all its arctangents another, each placed
+//! where the first of its members is reached in the program's order, after the
+//! instructions its members' arguments need (hoisted there). Counting both kinds in one
+//! level keeps the placement acyclic: a member's arguments depend only on batches of lower
+//! levels. Every other instruction keeps its order. Reordering is safe because the program
+//! is in single assignment (one slot per value) and has no side effects; results are the
+//! same bits because each lane of `sin_cos_n` is `sin_cos` of its angle and each lane of
+//! `atan2_n` is `atan2` of its pair.
 
 use crate::sym::{Arg, Func, Op, Program};
 use std::collections::HashMap;
@@ -22,6 +26,15 @@ pub(super) enum Step {
     One(usize),
     /// The sine and cosine instructions at these indices, in one batched call.
     SinCos(Vec<usize>),
+    /// The `atan2` instructions at these indices, in one batched call.
+    Atan2(Vec<usize>),
+}
+
+/// Which batched call an instruction may join.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Kind {
+    SinCos,
+    Atan2,
 }
 
 /// The instructions that compute the slots `i` reads.
@@ -43,10 +56,24 @@ pub(super) fn is_trig(p: &Program, i: usize) -> bool {
     )
 }
 
-/// Whether instruction `i` may join a batch: a sine or cosine of an angle of type `S` (not
-/// of a constant literal).
-fn batchable(p: &Program, i: usize) -> bool {
-    is_trig(p, i) && !matches!(p.instrs[i].a, Arg::Const(_))
+/// Whether instruction `i` counts toward the transcendental level: a sine, cosine or
+/// `atan2`.
+fn is_transcendental(p: &Program, i: usize) -> bool {
+    is_trig(p, i) || p.instrs[i].op == Op::Atan2
+}
+
+/// The batch instruction `i` may join: a sine or cosine of an angle of type `S` (not of a
+/// constant literal), or an `atan2` of two such operands.
+fn batch_kind(p: &Program, i: usize) -> Option<Kind> {
+    let ins = &p.instrs[i];
+    let of_s = |a: Arg| !matches!(a, Arg::Const(_));
+    if is_trig(p, i) && of_s(ins.a) {
+        Some(Kind::SinCos)
+    } else if ins.op == Op::Atan2 && of_s(ins.a) && of_s(ins.b) {
+        Some(Kind::Atan2)
+    } else {
+        None
+    }
 }
 
 /// The steps of `p`'s body: every instruction once, each after the ones it reads.
@@ -61,12 +88,12 @@ pub(super) fn schedule(p: &Program) -> Vec<Step> {
     }
     // operands come before their readers, so one forward pass gives every level
     let mut level = vec![0u32; n];
-    let mut batches: HashMap<u32, Vec<usize>> = HashMap::new();
+    let mut batches: HashMap<(Kind, u32), Vec<usize>> = HashMap::new();
     for k in 0..n {
         let l = deps(p, &def, k).map(|d| level[d]).max().unwrap_or(0);
-        level[k] = l + u32::from(is_trig(p, k));
-        if batchable(p, k) {
-            batches.entry(level[k]).or_default().push(k);
+        level[k] = l + u32::from(is_transcendental(p, k));
+        if let Some(kind) = batch_kind(p, k) {
+            batches.entry((kind, level[k])).or_default().push(k);
         }
     }
     let mut done = vec![false; n];
@@ -80,9 +107,10 @@ pub(super) fn schedule(p: &Program) -> Vec<Step> {
             if done[k] {
                 continue;
             }
-            let group: Vec<usize> = match batches.get(&level[k]) {
-                Some(b) if batchable(p, k) => b.clone(),
-                _ => vec![k],
+            let kind = batch_kind(p, k);
+            let group: Vec<usize> = match kind.and_then(|kind| batches.get(&(kind, level[k]))) {
+                Some(b) => b.clone(),
+                None => vec![k],
             };
             if !ready {
                 stack.push((k, true));
@@ -94,10 +122,11 @@ pub(super) fn schedule(p: &Program) -> Vec<Step> {
             for &m in &group {
                 done[m] = true;
             }
-            steps.push(if group.len() > 1 {
-                Step::SinCos(group)
-            } else {
-                Step::One(k)
+            steps.push(match kind {
+                _ if group.len() == 1 => Step::One(k),
+                Some(Kind::SinCos) => Step::SinCos(group),
+                Some(Kind::Atan2) => Step::Atan2(group),
+                None => Step::One(k),
             });
         }
     }

@@ -95,6 +95,7 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
 /// near to `hint` as possible. The `pose` the solution was computed from is checked first
 /// ([`check_pose`]): a closed form fed a non-unit quaternion gives joint values for some
 /// other pose.
+#[inline]
 pub fn finish<S: Scalar>(
     solution: &ClosedForm<S>,
     pose: &Pose<S>,
@@ -103,6 +104,18 @@ pub fn finish<S: Scalar>(
     reach_tolerance: f64,
 ) -> Result<[S; 6], IkError> {
     check_pose(pose)?;
+    finish_checked(solution, pose, ranges, hint, reach_tolerance)
+}
+
+/// [`finish`] of a solution whose `pose` has passed [`check_pose`] already: what a
+/// generated `ik_all` calls for each configuration after checking the one pose once.
+pub fn finish_checked<S: Scalar>(
+    solution: &ClosedForm<S>,
+    pose: &Pose<S>,
+    ranges: &[Option<(f64, f64)>; 6],
+    hint: &[f64; 6],
+    reach_tolerance: f64,
+) -> Result<[S; 6], IkError> {
     let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     if solution.excess.iter().any(|e| !e.value().is_finite()) {
         // A position so far (beyond ~1e154 m) that the squares of the closed forms
