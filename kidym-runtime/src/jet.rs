@@ -153,13 +153,15 @@ impl Mul for Jet {
 
 impl Div for Jet {
     type Output = Jet;
-    /// From `a = q b`: `q' = (a' − q b') / b`, `q'' = (a'' − 2q'b' − q b'') / b` — dividing
-    /// once by `b` rather than multiplying by powers of `1/b`, for accuracy.
+    /// From `a = q b`: `q' = (a' − q b') / b`, `q'' = (a'' − 2q'b' − q b'') / b` — by one
+    /// factor `1/b` rather than powers of it, for accuracy, and one division for both
+    /// derivatives (the value is `f64` division, so it keeps its bits).
     #[inline(always)]
     fn div(self, b: Jet) -> Jet {
         let q = self.v / b.v;
-        let q1 = (self.d1 - q * b.d1) / b.v;
-        let q2 = (self.d2 - 2.0 * (q1 * b.d1) - q * b.d2) / b.v;
+        let r = 1.0 / b.v;
+        let q1 = (self.d1 - q * b.d1) * r;
+        let q2 = (self.d2 - 2.0 * (q1 * b.d1) - q * b.d2) * r;
         Jet::new(q, q1, q2)
     }
 }
@@ -321,19 +323,28 @@ impl Scalar for Jet {
     /// this is smooth across `x = 0`; at the origin it is non-finite.
     #[inline(always)]
     fn atan2(self, x: Self) -> Self {
-        let y = self;
-        let r2 = x.v * x.v + y.v * y.v;
-        let t1 = (x.v * y.d1 - y.v * x.d1) / r2;
-        let t2 = (x.v * y.d2 - y.v * x.d2 - 2.0 * t1 * (x.v * x.d1 + y.v * y.d1)) / r2;
-        Jet::new(Scalar::atan2(y.v, x.v), t1, t2)
+        atan2_rates(self, x, Scalar::atan2(self.v, x.v))
     }
 
-    /// From `y² = x`: `y' = x'/(2y)`, `y'' = (x'' − 2y'²)/(2y)`.
+    /// The values' angles in one batched `f64` call, then each pair's derivatives.
+    #[inline(always)]
+    fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
+        let v = <f64 as Scalar>::atan2_n(y.map(|j| j.v), x.map(|j| j.v));
+        let mut i = 0;
+        y.map(|y| {
+            let r = atan2_rates(y, x[i], v[i]);
+            i += 1;
+            r
+        })
+    }
+
+    /// From `y² = x`: `y' = x'/(2y)`, `y'' = (x'' − 2y'²)/(2y)`, with one division.
     #[inline(always)]
     fn sqrt(self) -> Self {
         let y = Scalar::sqrt(self.v);
-        let y1 = self.d1 / (2.0 * y);
-        let y2 = (self.d2 - 2.0 * (y1 * y1)) / (2.0 * y);
+        let h = 0.5 / y;
+        let y1 = self.d1 * h;
+        let y2 = (self.d2 - 2.0 * (y1 * y1)) * h;
         Jet::new(y, y1, y2)
     }
 
@@ -418,4 +429,15 @@ impl Scalar for Jet {
             0.0,
         )
     }
+}
+
+/// `atan2(y, x)` with value `v` (computed by the caller, alone or in a batch): `θ' = n/r²`
+/// with `n = x y' − y x'`, `r² = x² + y²`, and
+/// `θ'' = (x y'' − y x'' − 2θ'(x x' + y y'))/r²` (see [`Scalar::atan2`] on [`Jet`]).
+#[inline(always)]
+fn atan2_rates(y: Jet, x: Jet, v: f64) -> Jet {
+    let r = 1.0 / (x.v * x.v + y.v * y.v);
+    let t1 = (x.v * y.d1 - y.v * x.d1) * r;
+    let t2 = (x.v * y.d2 - y.v * x.d2 - 2.0 * t1 * (x.v * x.d1 + y.v * y.d1)) * r;
+    Jet::new(v, t1, t2)
 }
