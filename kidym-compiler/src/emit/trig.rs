@@ -136,7 +136,49 @@ pub(super) fn schedule(p: &Program) -> Vec<Step> {
 #[cfg(test)]
 mod tests {
     use super::{Step, schedule};
-    use crate::sym::Graph;
+    use crate::sym::{Graph, Program};
+
+    /// Each step's kind and size: `('1', 1)`, `('s', n)` or `('a', n)`, sorted.
+    fn batches(steps: &[Step]) -> Vec<(char, usize)> {
+        let mut b: Vec<(char, usize)> = steps
+            .iter()
+            .filter_map(|s| match s {
+                Step::SinCos(m) => Some(('s', m.len())),
+                Step::Atan2(m) => Some(('a', m.len())),
+                Step::One(_) => None,
+            })
+            .collect();
+        b.sort_unstable();
+        b
+    }
+
+    /// Every instruction exactly once, each after the ones it reads.
+    fn check_order(p: &Program, steps: &[Step]) {
+        let members = |s: &Step| match s {
+            Step::One(k) => vec![*k],
+            Step::SinCos(m) | Step::Atan2(m) => m.clone(),
+        };
+        let mut order: Vec<usize> = steps.iter().flat_map(members).collect();
+        let placed = order.clone();
+        order.sort_unstable();
+        assert_eq!(order, (0..p.instrs.len()).collect::<Vec<_>>());
+        let mut seen = std::collections::HashSet::new();
+        for s in steps {
+            let ks = members(s);
+            for &k in &ks {
+                let i = &p.instrs[k];
+                for a in [i.a, i.b, i.c] {
+                    if let crate::sym::Arg::Slot(slot) = a {
+                        assert!(seen.contains(&slot), "{placed:?}");
+                    }
+                }
+            }
+            for &k in &ks {
+                seen.insert(p.instrs[k].dst);
+                seen.insert(p.instrs[k].dst + 1);
+            }
+        }
+    }
 
     #[test]
     fn ready_angles_share_one_batch_and_the_next_level_another() {
@@ -154,43 +196,31 @@ mod tests {
         let (a, b) = (g.var_id("a").unwrap(), g.var_id("b").unwrap());
         let p = g.lower("f", &[a, b], &[out]).unwrap();
         let steps = schedule(&p);
-        let batches: Vec<usize> = steps
-            .iter()
-            .filter_map(|s| match s {
-                Step::SinCos(m) => Some(m.len()),
-                Step::One(_) => None,
-            })
-            .collect();
-        assert_eq!(batches, [2], "{steps:?}");
-        // every instruction exactly once, each after the ones it reads
-        let mut order: Vec<usize> = steps
-            .iter()
-            .flat_map(|s| match s {
-                Step::One(k) => vec![*k],
-                Step::SinCos(m) => m.clone(),
-            })
-            .collect();
-        let placed = order.clone();
-        order.sort_unstable();
-        assert_eq!(order, (0..p.instrs.len()).collect::<Vec<_>>());
-        let mut seen = std::collections::HashSet::new();
-        for s in &steps {
-            let ks = match s {
-                Step::One(k) => vec![*k],
-                Step::SinCos(m) => m.clone(),
-            };
-            for &k in &ks {
-                let i = &p.instrs[k];
-                for a in [i.a, i.b, i.c] {
-                    if let crate::sym::Arg::Slot(slot) = a {
-                        assert!(seen.contains(&slot), "{placed:?}");
-                    }
-                }
-            }
-            for &k in &ks {
-                seen.insert(p.instrs[k].dst);
-                seen.insert(p.instrs[k].dst + 1);
-            }
-        }
+        assert_eq!(batches(&steps), [('s', 2)], "{steps:?}");
+        check_order(&p, &steps);
+    }
+
+    #[test]
+    fn arctangents_batch_by_the_same_levels_as_sines() {
+        let mut g = Graph::new();
+        let (ea, eb) = (g.var("a"), g.var("b"));
+        // level 1: atan2(a, b), atan2(2b, a) and sin a, cos b; level 2: sin of the first
+        // angle, cos of the second, and atan2(sin a, cos b); level 3: atan2 of the level-2
+        // sine and cosine
+        let y1 = g.atan2(ea, eb);
+        let b2 = g.scale(2.0, eb);
+        let y2 = g.atan2(b2, ea);
+        let s1 = g.sin(ea);
+        let c2 = g.cos(eb);
+        let s3 = g.sin(y1);
+        let c3 = g.cos(y2);
+        let z = g.atan2(s3, c3);
+        let w = g.atan2(s1, c2);
+        let out = g.add(z, w);
+        let (a, b) = (g.var_id("a").unwrap(), g.var_id("b").unwrap());
+        let p = g.lower("f", &[a, b], &[out]).unwrap();
+        let steps = schedule(&p);
+        assert_eq!(batches(&steps), [('a', 2), ('s', 2), ('s', 2)], "{steps:?}");
+        check_order(&p, &steps);
     }
 }
