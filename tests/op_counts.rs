@@ -121,10 +121,10 @@ fn puma560_counts_the_readme_quotes() {
     let rb = op("rigid_body_dynamics");
     assert_eq!(
         (rb.arithmetic(), rb.add, rb.mul, rb.trig),
-        (368, 165, 203, 4)
+        (355, 157, 198, 4)
     );
     let id = op("inverse_dynamics");
-    assert_eq!((id.arithmetic(), id.trig, id.other), (422, 4, 6));
+    assert_eq!((id.arithmetic(), id.trig, id.other), (409, 4, 6));
     // the flange's angle drops out of the mass matrix too (its body is axisymmetric)
     let mm = op("mass_matrix");
     assert_eq!((mm.arithmetic(), mm.trig), (189, 4));

@@ -12,7 +12,7 @@
 //! given forces enter the node where their body is attached.
 
 use super::Mechanics;
-use super::spatial::{self, V3};
+use super::spatial::{self, CM3, V3};
 use crate::ids::{CoordinateId, NodeId};
 use crate::model::{ForceFrame, JointKind};
 use crate::sym::{ExprId, Func};
@@ -182,17 +182,33 @@ impl Mechanics<'_> {
 
     /// Recursive Newton–Euler of the rigid bodies with the given forces `loads`; one drive
     /// value per coordinate.
+    ///
+    /// A node kept in the frame before its joint that has a parent (see
+    /// [`Mechanics::before_frame_nodes`]) is *folded* into the parent: with `I = A (E − u uᵀ)
+    /// + C u uᵀ` and `h` on the axis `u`, its force is that of the same body fixed in the
+    /// parent, and its moment that one plus the couple `C (θ̈ u + θ̇ ω × u)` (the terms in
+    /// `θ̇` of `I α + ω × I ω` reduce to it); its drive is `C (u·α + θ̈)`, `α` the parent's.
+    /// Its composite joins the parent's at compile time, so its own motion and wrench
+    /// are never built.
     pub(crate) fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {
         let before = self.before_frame_nodes(loads);
         let motions = self.node_motions(&before);
         let n = self.tree.nodes.len();
-        let shared = self.shared_products();
+        let folded: Vec<bool> = (NodeId::all(n))
+            .map(|k| before[k.index()] && self.tree.nodes[k].parent.is_some())
+            .collect();
+        let composites = self.folded_composites(&folded);
+        let shared = self.shared_products(&composites, &folded);
         let mut force: Vec<V3> = Vec::with_capacity(n);
         let mut moment: Vec<V3> = Vec::with_capacity(n);
         for (k, mo) in NodeId::all(n).zip(&motions) {
-            let node = &self.tree.nodes[k];
-            let (m, h, inertia) = (node.mass, node.first_moment, node.inertia);
+            let (m, h, inertia) = composites[k.index()];
             let g = &mut self.g;
+            if folded[k.index()] {
+                force.push(spatial::zero3(g));
+                moment.push(spatial::zero3(g));
+                continue;
+            }
             // f = m a + α × h + ω × (ω × h);  n = I α + ω × (I ω) + h × a
             let ma = spatial::vscale(g, m, mo.acc);
             let hv = spatial::vconst(g, h);
@@ -214,23 +230,29 @@ impl Mechanics<'_> {
             moment.push(nn);
         }
         for k in NodeId::all(n).rev() {
-            if let Some(p) = self.tree.nodes[k].parent {
-                let (r_mat, r) = self.joint(k);
-                let g = &mut self.g;
-                let r_mat = if before[k.index()] {
-                    spatial::mconst(g, &self.tree.nodes[k].before.r)
-                } else {
-                    r_mat
-                };
-                let rf = spatial::mv(g, &r_mat, force[k]);
-                let rn = spatial::mv(g, &r_mat, moment[k]);
-                let rxf = spatial::cross(g, r, rf);
-                force[p] = spatial::vadd(g, force[p], rf);
-                let s = spatial::vadd(g, moment[p], rn);
-                moment[p] = spatial::vadd(g, s, rxf);
+            let Some(p) = self.tree.nodes[k].parent else {
+                continue;
+            };
+            if folded[k.index()] {
+                let couple = self.folded_couple(k, motions[p].omega);
+                moment[p] = spatial::vadd(&mut self.g, moment[p], couple);
+                continue;
             }
+            let (r_mat, r) = self.joint(k);
+            let g = &mut self.g;
+            let r_mat = if before[k.index()] {
+                spatial::mconst(g, &self.tree.nodes[k].before.r)
+            } else {
+                r_mat
+            };
+            let rf = spatial::mv(g, &r_mat, force[k]);
+            let rn = spatial::mv(g, &r_mat, moment[k]);
+            let rxf = spatial::cross(g, r, rf);
+            force[p] = spatial::vadd(g, force[p], rf);
+            let s = spatial::vadd(g, moment[p], rn);
+            moment[p] = spatial::vadd(g, s, rxf);
         }
-        for k in NodeId::all(n) {
+        for k in NodeId::all(n).filter(|k| !folded[k.index()]) {
             let label = self.node_label(k);
             self.g.name3(force[k], &format!("f_{label}"));
             self.g.name3(moment[k], &format!("n_{label}"));
@@ -238,12 +260,17 @@ impl Mechanics<'_> {
         let mut tau = vec![self.g.zero(); self.model.dof()];
         for k in NodeId::all(n) {
             let node = &self.tree.nodes[k];
-            let along = match node.kind {
-                JointKind::Revolute => moment[k],
-                JointKind::Prismatic => force[k],
-            };
             let (u, s, c) = (node.axis, node.scale, node.coordinate);
-            let d = spatial::dot_const(&mut self.g, u, along);
+            let d = match (node.parent, folded[k.index()]) {
+                (Some(p), true) => self.folded_drive(k, motions[p].alpha),
+                _ => {
+                    let along = match node.kind {
+                        JointKind::Revolute => moment[k],
+                        JointKind::Prismatic => force[k],
+                    };
+                    spatial::dot_const(&mut self.g, u, along)
+                }
+            };
             let own = self.g.scale(s, d);
             // a mimic node adds its joint's load to the coordinate it follows
             let zero = self.g.zero();
@@ -258,6 +285,61 @@ impl Mechanics<'_> {
             self.g.name(t, format!("rigid_{drive}"));
         }
         tau
+    }
+
+    /// Per node, the composite the pass uses: its own, plus those of its folded children
+    /// moved into its frame; a folded node's own is left as it is (and not used).
+    fn folded_composites(&self, folded: &[bool]) -> Vec<(f64, [f64; 3], CM3)> {
+        let nodes = &self.tree.nodes;
+        let mut out: Vec<(f64, [f64; 3], CM3)> = (nodes.iter())
+            .map(|n| (n.mass, n.first_moment, n.inertia))
+            .collect();
+        for k in NodeId::all(nodes.len()).filter(|k| folded[k.index()]) {
+            let Some(p) = nodes[k].parent else { continue };
+            let (m, h, inertia) = nodes[k].composite_in_parent();
+            let to = &mut out[p.index()];
+            to.0 += m;
+            for i in 0..3 {
+                to.1[i] += h[i];
+                for j in 0..3 {
+                    to.2[i][j] += inertia[i][j];
+                }
+            }
+        }
+        out
+    }
+
+    /// The axis of folded node `k` in its parent's frame and its axial moment of inertia.
+    fn folded_axis(&self, k: NodeId) -> ([f64; 3], f64) {
+        let node = &self.tree.nodes[k];
+        let u = node.axis;
+        let iu = crate::geom::mat_vec(&node.inertia, u);
+        (node.before.rotate(u), crate::geom::dot(u, iu))
+    }
+
+    /// The couple a folded node adds to its parent beyond its rigid composite,
+    /// `C (θ̈ v + θ̇ ω × v)` in the parent's frame (`v` its axis there, `ω` the parent's).
+    fn folded_couple(&mut self, k: NodeId, omega: V3) -> V3 {
+        let (v, axial) = self.folded_axis(k);
+        let (_, rate, accel) = self.joint_amount(k);
+        let g = &mut self.g;
+        // C θ̇ once, rather than C times each component of θ̇ ω × v
+        let wv = spatial::cross_const(g, omega, v);
+        let c_rate = g.scale(axial, rate);
+        let turn = spatial::vmul(g, c_rate, wv);
+        let c_accel = g.scale(axial, accel);
+        let along = spatial::vconst_mul(g, c_accel, v);
+        spatial::vadd(g, along, turn)
+    }
+
+    /// The axial moment of a folded node, `C (v·α + θ̈)` (`α` the parent's).
+    fn folded_drive(&mut self, k: NodeId, alpha: V3) -> ExprId {
+        let (v, axial) = self.folded_axis(k);
+        let (_, _, accel) = self.joint_amount(k);
+        let g = &mut self.g;
+        let va = spatial::dot_const(g, v, alpha);
+        let sum = g.add(va, accel);
+        g.scale(axial, sum)
     }
 
     /// The nodes whose values the pass keeps in the frame just before their joint: leaves
@@ -279,13 +361,17 @@ impl Mechanics<'_> {
 
     /// Per node, the products `ωᵢ ωⱼ` its `U` matrix computes anyway (for its first moment
     /// and its children's origins), which the gyroscopic term may share.
-    fn shared_products(&self) -> Vec<[bool; 6]> {
+    fn shared_products(
+        &self,
+        composites: &[(f64, [f64; 3], CM3)],
+        folded: &[bool],
+    ) -> Vec<[bool; 6]> {
         let nodes = &self.tree.nodes;
         (NodeId::all(nodes.len()))
             .map(|k| {
                 let node = &nodes[k];
-                let mut used = spatial::products_of_u(node.first_moment);
-                for &c in &node.children {
+                let mut used = spatial::products_of_u(composites[k.index()].1);
+                for &c in node.children.iter().filter(|c| !folded[c.index()]) {
                     let child = &nodes[c];
                     let r = match child.kind {
                         JointKind::Revolute => child.before.p,

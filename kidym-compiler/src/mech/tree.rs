@@ -174,6 +174,35 @@ impl Node {
     }
 }
 
+impl Node {
+    /// The node's composite (mass, first moment, inertia about the origin) as if it were
+    /// fixed in its parent's frame at its joint's zero, in that frame: moved by the constant
+    /// transform [`Node::before`]. With `y = p + R x` for a point `x` of the node,
+    /// `Σ m (|y|² E − y yᵀ) = R I Rᵀ + m (|p|² E − p pᵀ) + 2 (p·c) E − (p cᵀ + c pᵀ)`,
+    /// `c = R h`.
+    pub fn composite_in_parent(&self) -> (f64, [f64; 3], CM3) {
+        let (r, p, m) = (&self.before.r, self.before.p, self.mass);
+        let c = crate::geom::mat_vec(r, self.first_moment);
+        let p2: f64 = p.iter().map(|x| x * x).sum();
+        let pc: f64 = (0..3).map(|i| p[i] * c[i]).sum();
+        let mut inertia = [[0.0; 3]; 3];
+        for (i, row) in inertia.iter_mut().enumerate() {
+            for (j, out) in row.iter_mut().enumerate() {
+                let mut rot = 0.0;
+                for k in 0..3 {
+                    for l in 0..3 {
+                        rot += r[i][k] * self.inertia[k][l] * r[j][l];
+                    }
+                }
+                let diag = if i == j { m * p2 + 2.0 * pc } else { 0.0 };
+                *out = rot + diag - m * p[i] * p[j] - (p[i] * c[j] + c[i] * p[j]);
+            }
+        }
+        let h = [0, 1, 2].map(|i| m * p[i] + c[i]);
+        (m, h, inertia)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -208,5 +237,28 @@ mod tests {
         let mut prismatic = node([0.0, 0.0, 1.0], [0.0; 3], sym);
         prismatic.kind = JointKind::Prismatic;
         assert!(!prismatic.invariant_under_joint());
+    }
+    /// The composite moved into the parent frame equals the bodies' own mass properties
+    /// added there directly (`add_mass` through the same transform).
+    #[test]
+    fn composite_in_parent_matches_adding_the_body_there() {
+        let central = [[0.3, 0.01, -0.02], [0.01, 0.5, 0.03], [-0.02, 0.03, 0.4]];
+        let (m, center) = (2.5, [0.1, -0.2, 0.3]);
+        let before = Iso::rotation([1.0, 0.0, 0.0], 0.7).then(&Iso::shift([0.0, 1.0, 0.0], 0.4));
+        let mut child = node([0.0, 0.0, 1.0], [0.0; 3], [[0.0; 3]; 3]);
+        child.mass = 0.0;
+        add_mass(&mut child, &Iso::IDENTITY, m, center, &central);
+        child.before = before;
+        let mut direct = node([0.0, 0.0, 1.0], [0.0; 3], [[0.0; 3]; 3]);
+        direct.mass = 0.0;
+        add_mass(&mut direct, &before, m, center, &central);
+        let (mm, h, inertia) = child.composite_in_parent();
+        assert!((mm - direct.mass).abs() < 1e-15);
+        for i in 0..3 {
+            assert!((h[i] - direct.first_moment[i]).abs() < 1e-14, "{h:?}");
+            for j in 0..3 {
+                assert!((inertia[i][j] - direct.inertia[i][j]).abs() < 1e-14, "{inertia:?}");
+            }
+        }
     }
 }
