@@ -254,3 +254,88 @@ fn random_urdf_trees_with_mimic_joints_agree_with_the_reference() {
         "{ROBOTS} random URDF trees ({with_mimic} with mimic joints), worst relative differences: {w:#?}"
     );
 }
+
+/// A model with two leaves that Newton–Euler folds into their parent (axisymmetric about
+/// their joint axis, centre of mass on it), behind shifts and rotations, one with a scaled
+/// and offset joint and a rotor, on a parent that is not the root (so that the couple the
+/// leaves add beyond their rigid composite reaches a drive): the folded pass against the reference; and folding
+/// happens (a twin whose leaf is a hair off axisymmetric is not folded and costs more).
+#[test]
+fn leaves_folded_into_their_parent_agree_with_the_reference() {
+    let model = |iyy: &str| {
+        format!(
+            r#"
+[model]
+name = "folded"
+coordinates = ["q0", "q1", "q2", "q3"]
+
+[[body]]
+name = "base_link"
+frame = "rz(q0) tz(0.4)"
+mass = 3.0
+center = [0.05, 0, 0.1]
+inertia = [0.2, 0.2, 0.1]
+
+[[body]]
+name = "arm"
+parent = "base_link"
+frame = "ry(0.3) ra(0.2, 1, 0.3, q1) tx(0.3) ry(0.4)"
+mass = 2.0
+center = [0.1, 0.05, -0.02]
+inertia = [0.1, 0.2, 0.15]
+
+[[body]]
+name = "disc"
+parent = "arm"
+frame = "ty(0.2) rx(0.7) rz(q2) tz(0.05)"
+mass = 0.5
+center = [0, 0, 0.04]
+inertia = [0.01, {iyy}, 0.004]
+
+[[body]]
+name = "wheel"
+parent = "arm"
+frame = "tx(0.1) ry(-0.5) rz(1.5 * q3 + 0.2)"
+mass = 0.3
+center = [0, 0, 0]
+inertia = [0.002, 0.002, 0.001]
+
+[[element]]
+kind = "drive"
+name = "D0"
+coordinate = "q0"
+
+[[element]]
+kind = "drive"
+name = "D1"
+coordinate = "q1"
+
+[[element]]
+kind = "drive"
+name = "D2"
+coordinate = "q2"
+
+[[element]]
+kind = "drive"
+name = "D3"
+coordinate = "q3"
+
+[[element]]
+kind = "rotor"
+drive = "D3"
+inertia = 1e-4
+ratio = 20
+viscous = 1e-3
+coulomb = [0.01, 0.02]
+"#
+        )
+    };
+    let folded = model("0.01");
+    agree("folded", &folded, 200, 7);
+    let ops = |text: &str| {
+        let c = kidym::compiler::compile("t", text).unwrap_or_else(|d| panic!("{}", d.render()));
+        c.function("rigid_body_dynamics").unwrap().op_count().arithmetic()
+    };
+    let (with, without) = (ops(&folded), ops(&model("0.0100001")));
+    assert!(with + 10 < without, "folded {with}, not folded {without}");
+}
