@@ -184,8 +184,8 @@ impl Mechanics<'_> {
     /// value per coordinate.
     ///
     /// A node kept in the frame before its joint that has a parent (see
-    /// [`Mechanics::before_frame_nodes`]) is *folded* into the parent: with `I = A (E − u uᵀ)
-    /// + C u uᵀ` and `h` on the axis `u`, its force is that of the same body fixed in the
+    /// [`Mechanics::before_frame_nodes`]) is *folded* into the parent: with
+    /// `I = A (E − u uᵀ) + C u uᵀ` and `h` on the axis `u`, its force is that of the same body fixed in the
     /// parent, and its moment that one plus the couple `C (θ̈ u + θ̇ ω × u)` (the terms in
     /// `θ̇` of `I α + ω × I ω` reduce to it); its drive is `C (u·α + θ̈)`, `α` the parent's.
     /// Its composite joins the parent's at compile time, so its own motion and wrench
@@ -301,8 +301,8 @@ impl Mechanics<'_> {
             to.0 += m;
             for i in 0..3 {
                 to.1[i] += h[i];
-                for j in 0..3 {
-                    to.2[i][j] += inertia[i][j];
+                for (t, x) in to.2[i].iter_mut().zip(inertia[i]) {
+                    *t += x;
                 }
             }
         }
