@@ -334,7 +334,10 @@ coulomb = [0.01, 0.02]
     agree("folded", &folded, 200, 7);
     let ops = |text: &str| {
         let c = kidym::compiler::compile("t", text).unwrap_or_else(|d| panic!("{}", d.render()));
-        c.function("rigid_body_dynamics").unwrap().op_count().arithmetic()
+        c.function("rigid_body_dynamics")
+            .unwrap()
+            .op_count()
+            .arithmetic()
     };
     let (with, without) = (ops(&folded), ops(&model("0.0100001")));
     assert!(with + 10 < without, "folded {with}, not folded {without}");

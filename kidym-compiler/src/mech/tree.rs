@@ -257,7 +257,10 @@ mod tests {
         for i in 0..3 {
             assert!((h[i] - direct.first_moment[i]).abs() < 1e-14, "{h:?}");
             for j in 0..3 {
-                assert!((inertia[i][j] - direct.inertia[i][j]).abs() < 1e-14, "{inertia:?}");
+                assert!(
+                    (inertia[i][j] - direct.inertia[i][j]).abs() < 1e-14,
+                    "{inertia:?}"
+                );
             }
         }
     }
