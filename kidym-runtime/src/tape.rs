@@ -123,22 +123,15 @@ pub fn run<S: Scalar>(tape: &Tape<'_>, inputs: &[S], regs: &mut [S], outputs: &m
     }
 }
 
-/// The next `N` operands, `W` little-endian bytes each, taken off the front of `code`.
-///
-/// One length check per instruction: after `split_at`, the compiler knows `head` holds
-/// `N * W` bytes, so the fixed-width reads below need no checks of their own.
+/// The index of `W` little-endian bytes at `code[at..]`.
 #[inline(always)]
-fn operands<const N: usize, const W: usize>(code: &mut &[u8]) -> [usize; N] {
-    let (head, tail) = code.split_at(N * W);
-    *code = tail;
-    core::array::from_fn(|k| {
-        let b = &head[k * W..k * W + W];
-        if W == 2 {
-            usize::from(u16::from_le_bytes([b[0], b[1]]))
-        } else {
-            u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize
-        }
-    })
+fn index<const W: usize>(code: &[u8], at: usize) -> usize {
+    let b = &code[at..at + W];
+    if W == 2 {
+        usize::from(u16::from_le_bytes([b[0], b[1]]))
+    } else {
+        u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize
+    }
 }
 
 /// [`run`] for an index width of `W` bytes.
@@ -153,32 +146,36 @@ fn execute<S: Scalar, const W: usize>(
     for (r, &c) in regs[k..k + l].iter_mut().zip(&tape.consts[..l]) {
         *r = S::cst(c);
     }
+    let code = tape.code;
     let consts = tape.consts;
-    // a cursor over the code: each instruction takes its opcode and operands off the front
-    let mut code = tape.code;
+    let mut pc = 0;
     // one flat `match`: one indirect branch per instruction (a nested one per operand kind
     // cost a second, as unpredictable)
-    while let Some((&opcode, rest)) = code.split_first() {
-        code = rest;
+    while pc < code.len() {
+        let at = |k: usize| index::<W>(code, pc + 1 + k * W);
+        let reg = |k: usize| regs[at(k)];
         macro_rules! two {
             ($f:expr) => {{
-                let [d, a, b] = operands::<3, W>(&mut code);
-                regs[d] = $f(regs[a], regs[b]);
+                let v = $f(reg(1), reg(2));
+                regs[at(0)] = v;
+                pc += 1 + 3 * W;
             }};
         }
         macro_rules! mixed {
             ($f:expr) => {{
-                let [d, a, c] = operands::<3, W>(&mut code);
-                regs[d] = $f(regs[a], consts[c]);
+                let v = $f(reg(1), consts[at(2)]);
+                regs[at(0)] = v;
+                pc += 1 + 3 * W;
             }};
         }
         macro_rules! one {
             ($f:expr) => {{
-                let [d, a] = operands::<2, W>(&mut code);
-                regs[d] = $f(regs[a]);
+                let v = $f(reg(1));
+                regs[at(0)] = v;
+                pc += 1 + 2 * W;
             }};
         }
-        match opcode {
+        match code[pc] {
             op::ADD => two!(|x: S, y: S| x + y),
             op::SUB => two!(|x: S, y: S| x - y),
             op::MUL => two!(|x: S, y: S| x * y),
@@ -190,23 +187,20 @@ fn execute<S: Scalar, const W: usize>(
             op::MUL_C => mixed!(|x: S, c: f64| x * c),
             op::DIV_C => mixed!(|x: S, c: f64| x / c),
             op::SIN_COS => {
-                let [ds, dc, a] = operands::<3, W>(&mut code);
-                let (s, c) = regs[a].sin_cos();
+                let (s, c) = reg(2).sin_cos();
+                let (ds, dc) = (at(0), at(1));
                 regs[ds] = s;
                 regs[dc] = c;
+                pc += 1 + 3 * W;
             }
             op::SELECT => {
-                let [d, c, a, b] = operands::<4, W>(&mut code);
-                let v = if regs[c].value() > 0.0 {
-                    regs[a]
-                } else {
-                    regs[b]
-                };
-                regs[d] = v;
+                let v = if reg(1).value() > 0.0 { reg(2) } else { reg(3) };
+                regs[at(0)] = v;
+                pc += 1 + 4 * W;
             }
             op::STORE => {
-                let [d, a] = operands::<2, W>(&mut code);
-                outputs[d] = regs[a];
+                outputs[at(0)] = reg(1);
+                pc += 1 + 2 * W;
             }
             op::NEG => one!(|x: S| -x),
             op::SIN => one!(S::sin),
