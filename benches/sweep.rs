@@ -1,12 +1,14 @@
 //! The placement sweep's scaling: the welder's spiral (201 samples, all eight
-//! configurations) at 16 base placements, on a rayon pool of 1 and of 2 threads. Criterion
-//! reports cells per second; the ratio of the two is the speed-up.
+//! configurations) at 64 base placements, on a rayon pool of 1 and of 2 threads. Criterion
+//! reports cells per second; the ratio of the two is the speed-up. (At 16 placements the
+//! cells' unequal costs left one worker idle at the end of every sweep: 1.38× on the quiet
+//! host on 2026-12-21, while 64 placements split evenly.)
 //!
-//! Beside it, in the same run and on the same pools, the host's ceiling: 16 tasks of pure
+//! Beside it, in the same run and on the same pools, the host's ceiling: 64 tasks of pure
 //! register arithmetic (no memory traffic, no allocation, no sharing; each about half as
-//! long as a cell). Its 2-thread ratio is what "linear" can mean on this host at the time: Linux
-//! shares the CPUs between sessions (autogroup), not threads, so a second thread gains only
-//! as much CPU as the other sessions leave idle. The sweep's speed-up over the ceiling's is
+//! long as a cell). Its 2-thread ratio is what "linear" can mean on this host at the time: under
+//! load, Linux shares the CPUs between sessions (autogroup), not threads, so a second thread
+//! gains only as much CPU as the other sessions leave idle. The sweep's speed-up over the ceiling's is
 //! the sweep's own efficiency.
 //!
 //! Last, not timed: the workers' CPU time over repeated sweeps on 1 and on 2 threads
@@ -41,7 +43,7 @@ fn spin(seed: u64, steps: u64) -> f64 {
 const SPIN_STEPS: u64 = 60_000;
 
 fn grid() -> Grid {
-    Grid::parse("x=-0.1:0.1:4,y=-0.1:0.1:2,yaw=-0.2:0.2:2").expect("the grid")
+    Grid::parse("x=-0.1:0.1:8,y=-0.1:0.1:4,yaw=-0.2:0.2:2").expect("the grid")
 }
 
 fn options() -> Options {
@@ -65,7 +67,7 @@ fn run(grid: &Grid, options: &Options, motion: &(impl ToolMotion + Sync)) -> Swe
 fn scaling(c: &mut Criterion) {
     let (grid, options) = (grid(), options());
     let motion = welder::motion("spiral").expect("the spiral");
-    let mut group = c.benchmark_group("welder_spiral_sweep_16_cells");
+    let mut group = c.benchmark_group("welder_spiral_sweep_64_cells");
     group.throughput(Throughput::Elements(grid.len() as u64));
     group.sample_size(10);
     for threads in [1, 2] {
