@@ -2,7 +2,7 @@
 //! `target/` expands a serial chain with `kidym::model!` in the `test` profile (the dev
 //! profile: no optimisation, full debug information for the crate that expands the model),
 //! runs its `inverse_dynamics`, `mass_matrix` and `coriolis_matrix`, and the interpreter
-//! must agree with each to the bit. At these sizes the functions are table-driven
+//! must agree with each to the bit. At these sizes the biggest functions are table-driven
 //! (`kidym_runtime::tape`, docs/generated-code.md): straight-line code of a million
 //! instructions is more than rustc builds in reasonable time.
 //!
@@ -144,11 +144,70 @@ fn compiles_and_agrees(n: usize, table_driven: [bool; 3]) {
     );
 }
 
-/// 32 joints: its `inverse_dynamics` (~5 000 instructions) is over `BIG`, and the model's big
-/// functions are over the budget, so all three are tapes.
+/// 32 joints: its big functions are over the budget, so the biggest become tapes
+/// (`coriolis_matrix`, `forward_dynamics`, `mass_matrix`), while `inverse_dynamics`
+/// (~5 000 instructions) keeps straight-line code on registers.
 #[test]
 fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter() {
-    compiles_and_agrees(32, [true; 3]);
+    compiles_and_agrees(32, [false, true, true]);
+}
+
+/// The form of each function, for chains from 12 to 200 joints: everything over `TAPE` is a
+/// tape; of the rest over `BIG`, the straight-line ones stay within `MODEL_BUDGET`, none is
+/// bigger than a taped one, and leaving out the smallest tape would break the budget (so no
+/// function is taped that need not be).
+#[test]
+fn a_model_over_the_budget_tapes_its_biggest_functions_first() {
+    use kidym::compiler::emit::{BIG, MODEL_BUDGET, TAPE, is_table_driven};
+    let mut straight_ids = Vec::new();
+    for n in [12, 16, 20, 24, 32, 48, 200] {
+        let text = serial_chain(n);
+        let model = kidym::compiler::compile("model.toml", &text)
+            .unwrap_or_else(|d| panic!("{}", d.render()));
+        let sizes: Vec<(usize, bool)> = model
+            .functions
+            .iter()
+            .map(|f| {
+                let taped = is_table_driven(&model, &f.name).expect("listed");
+                (f.program.instrs.len(), taped)
+            })
+            .collect();
+        let straight: usize = sizes
+            .iter()
+            .filter(|&&(s, t)| s > BIG && !t)
+            .map(|&(s, _)| s)
+            .sum();
+        assert!(
+            straight <= MODEL_BUDGET,
+            "{n} joints: {straight} straight-line"
+        );
+        let mut smallest_tape = usize::MAX;
+        for &(s, t) in &sizes {
+            assert!(!t || s > BIG, "{n} joints: a tape of {s} instructions");
+            assert!(s <= TAPE || t, "{n} joints: {s} instructions not taped");
+            if t && s <= TAPE {
+                smallest_tape = smallest_tape.min(s);
+            }
+        }
+        let biggest_straight = sizes
+            .iter()
+            .filter(|&&(s, t)| s > BIG && !t)
+            .map(|&(s, _)| s)
+            .max()
+            .unwrap_or(0);
+        if smallest_tape != usize::MAX {
+            assert!(biggest_straight <= smallest_tape, "{n} joints: {sizes:?}");
+            assert!(
+                straight + smallest_tape > MODEL_BUDGET,
+                "{n} joints: the tape of {smallest_tape} would fit"
+            );
+        }
+        if !is_table_driven(&model, "inverse_dynamics").expect("listed") {
+            straight_ids.push(n);
+        }
+    }
+    // the point of the rule: inverse dynamics stays straight-line up to 32 joints at least
+    assert_eq!(straight_ids[..5], [12, 16, 20, 24, 32], "{straight_ids:?}");
 }
 
 /// The requirement: 200 joints (`coriolis_matrix`: 1.31 million instructions).

@@ -4,7 +4,7 @@ use super::names::{Locals, Names};
 use super::registers::{Registers, is_big};
 use super::result::result;
 use super::signature::{Signature, signature};
-use super::tape::{self, Outputs, is_tape};
+use super::tape::{self, Outputs};
 use super::trig::{Step, schedule};
 use crate::catalogue::{Constants, Function, Shape};
 use crate::sym::{Arg, Op};
@@ -17,9 +17,8 @@ pub struct Context<'a> {
     pub runtime: &'a TokenStream,
     /// The model's constants (sizes, the IK hint coordinate, whether IK is refined).
     pub constants: &'a Constants,
-    /// Whether every function of more than `BIG` instructions is table-driven (the model's
-    /// big functions are too many instructions in all for straight-line code).
-    pub tape_every_big: bool,
+    /// Which of the model's functions are table-driven, by name (`tape::taped`).
+    pub taped: &'a [&'a str],
 }
 
 /// The tokens of one function.
@@ -34,7 +33,7 @@ pub fn function(f: &Function, cx: &Context<'_>) -> TokenStream {
         destructure,
     } = signature(f, cx);
     let mut whole = None;
-    let (body, outs, allow) = if is_tape(&f.program, cx.tape_every_big) {
+    let (body, outs, allow) = if cx.taped.contains(&f.name.as_str()) {
         let (body, outputs) = tape::body(f, cx);
         let outs = match outputs {
             Outputs::Each(outs) => outs,

@@ -56,10 +56,16 @@ pub fn module(c: &Compiled, model_path: Option<&str>, runtime: &TokenStream) -> 
         quote! { #( const _: &[u8] = include_bytes!(#paths); )* }
     });
     let motion_items = motion_items(m, runtime);
+    let taped: Vec<&str> = c
+        .functions
+        .iter()
+        .zip(super::tape::taped(&c.functions))
+        .filter_map(|(f, t)| t.then_some(f.name.as_str()))
+        .collect();
     let cx = Context {
         runtime,
         constants: k,
-        tape_every_big: super::tape::tape_every_big(&c.functions),
+        taped: &taped,
     };
     let functions = c.functions.iter().map(|f| function(f, &cx));
     // four configurations' dynamics on SIMD lanes: only for code without a branch, which

@@ -3,8 +3,8 @@
 //!
 //! Straight-line code, even with registers, costs rustc time and memory per instruction:
 //! the Coriolis matrix of a 200-joint chain has 1.3 million. A function of more than
-//! [`TAPE`] instructions (or of more than [`BIG`] in a model whose big functions have more
-//! than [`MODEL_BUDGET`] in all) is therefore emitted as a byte string of its instructions (in
+//! [`TAPE`] instructions, and the biggest of the others above [`BIG`] while they have more
+//! than [`MODEL_BUDGET`] in all ([`taped`]), is therefore emitted as a byte string of its instructions (in
 //! program order, on the registers of [`super::registers`], so the register file stays
 //! small), a table of its constants and one call of the runtime's evaluator, which runs the
 //! same `Scalar` operations in the same order as the interpreter: the same bits.
@@ -22,32 +22,43 @@ use std::collections::{HashMap, HashSet};
 /// Functions with more instructions than this are table-driven.
 pub const TAPE: usize = 16_384;
 
-/// A model whose functions above [`BIG`] have more instructions than this in all makes
-/// every one of them table-driven: rustc builds straight-line code at roughly a
-/// millisecond per instruction in the dev profile (docs/generated-code.md), so the
-/// register form is kept only where its total stays within seconds.
+/// The most instructions a model's register-form functions (those above [`BIG`]) may have
+/// in all: rustc builds straight-line code at roughly a millisecond per instruction in the
+/// dev profile (docs/generated-code.md), so the register form is kept only where its total
+/// stays within this budget.
 pub const MODEL_BUDGET: usize = 32_768;
 
-/// Whether the big functions of model `functions` are all table-driven.
-pub(super) fn tape_every_big(functions: &[Function]) -> bool {
-    let big = functions
-        .iter()
-        .map(|f| f.program.instrs.len())
-        .filter(|&n| n > BIG);
-    big.sum::<usize>() > MODEL_BUDGET
+/// Which of `functions` are table-driven, in their order.
+///
+/// Every function of more than [`TAPE`] instructions is. Of the others above [`BIG`], the
+/// biggest become tapes, one after another, until those left have at most [`MODEL_BUDGET`]
+/// instructions in all: the compile cost stays bounded while the small, often-called
+/// functions (inverse dynamics beside a model's Coriolis matrix) keep straight-line code.
+/// Ties go to the function listed first, so the choice is the same on every build.
+pub(super) fn taped(functions: &[Function]) -> Vec<bool> {
+    let size = |f: &Function| f.program.instrs.len();
+    let mut taped: Vec<bool> = functions.iter().map(|f| size(f) > TAPE).collect();
+    let mut rest: Vec<usize> = (0..functions.len())
+        .filter(|&k| !taped[k] && size(&functions[k]) > BIG)
+        .collect();
+    let mut left: usize = rest.iter().map(|&k| size(&functions[k])).sum();
+    // stable: among equal sizes the first listed stays first
+    rest.sort_by_key(|&k| core::cmp::Reverse(size(&functions[k])));
+    for k in rest {
+        if left <= MODEL_BUDGET {
+            break;
+        }
+        taped[k] = true;
+        left -= size(&functions[k]);
+    }
+    taped
 }
 
 /// Whether the function `name` of the compiled model `c` is emitted table-driven (`None`
 /// if the model has no such function).
 pub fn is_table_driven(c: &crate::catalogue::Compiled, name: &str) -> Option<bool> {
-    let f = c.function(name)?;
-    Some(is_tape(&f.program, tape_every_big(&c.functions)))
-}
-
-/// Whether `p` is emitted as a tape (`every_big`: as [`tape_every_big`] decided).
-pub(super) fn is_tape(p: &Program, every_big: bool) -> bool {
-    let n = p.instrs.len();
-    n > TAPE || (every_big && n > BIG)
+    let k = c.functions.iter().position(|f| f.name == name)?;
+    Some(taped(&c.functions)[k])
 }
 
 /// A program encoded for `kidym_runtime::tape::run` (owned; [`Encoded::tape`] borrows it).
