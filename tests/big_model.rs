@@ -202,6 +202,22 @@ fn a_model_over_the_budget_tapes_its_biggest_functions_first() {
                 "{n} joints: the tape of {smallest_tape} would fit"
             );
         }
+        let tapes: Vec<&str> = model
+            .functions
+            .iter()
+            .filter(|f| is_table_driven(&model, &f.name) == Some(true))
+            .map(|f| f.name.as_str())
+            .collect();
+        match n {
+            12 | 16 => assert!(tapes.is_empty(), "{n} joints: {tapes:?}"),
+            20 => assert_eq!(tapes, ["coriolis_matrix"]),
+            32 => assert_eq!(
+                tapes,
+                ["mass_matrix", "coriolis_matrix", "forward_dynamics"],
+                "{n} joints"
+            ),
+            _ => {}
+        }
         if !is_table_driven(&model, "inverse_dynamics").expect("listed") {
             straight_ids.push(n);
         }
