@@ -82,6 +82,8 @@ const arms = configs.map((c, i) => {
   cell.append(label);
   const status = el('div', { class: 'status' });
   status.textContent = c.feasible ? 'feasible' : `infeasible at t = ${fmt(c.infeasible_at)} s: ${c.reason}`;
+  // a long reason is cut to two lines over the arm; all of it on hover and in the list below
+  status.title = status.textContent;
   cell.append(status);
   return arm;
 });

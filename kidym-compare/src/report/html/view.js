@@ -83,6 +83,7 @@ labels.forEach((name, i) => {
     } else {
       cell.classList.add('infeasible');
       status.textContent = 'no joint values: ' + c.reason;
+      status.title = status.textContent;
     }
     cell.append(status);
     if (c.q) arm.update(place(c.q));
