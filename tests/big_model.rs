@@ -152,7 +152,7 @@ fn a_chain_of_32_joints_builds_in_a_debug_build_and_agrees_with_the_interpreter(
     compiles_and_agrees(32, [false, true, true]);
 }
 
-/// The form of each function, for chains from 12 to 200 joints: everything over `TAPE` is a
+/// The form of each function, for chains of 12 to 200 joints: everything over `TAPE` is a
 /// tape; of the rest over `BIG`, the straight-line ones stay within `MODEL_BUDGET`, none is
 /// bigger than a taped one, and leaving out the smallest tape would break the budget (so no
 /// function is taped that need not be).
@@ -222,8 +222,9 @@ fn a_model_over_the_budget_tapes_its_biggest_functions_first() {
             straight_ids.push(n);
         }
     }
-    // the point of the rule: inverse dynamics stays straight-line up to 32 joints at least
-    assert_eq!(straight_ids[..5], [12, 16, 20, 24, 32], "{straight_ids:?}");
+    // the point of the rule: inverse dynamics stays straight-line up to 32 joints (at 48 the
+    // budget runs out just before it)
+    assert_eq!(straight_ids, [12, 16, 20, 24, 32]);
 }
 
 /// The requirement: 200 joints (`coriolis_matrix`: 1.31 million instructions).
