@@ -129,10 +129,7 @@ fn puma560_counts_the_readme_quotes() {
     let mm = op("mass_matrix");
     assert_eq!((mm.arithmetic(), mm.trig), (189, 4));
     let fk = op("forward_kinematics");
-    assert_eq!(
-        (fk.arithmetic(), fk.trig, fk.sqrt, fk.div, fk.select),
-        (116, 6, 1, 1, 15)
-    );
+    assert_eq!((fk.arithmetic(), fk.trig), (148, 9));
     let all = c.function("ik_all").unwrap();
     let o = all.op_count();
     assert_eq!(

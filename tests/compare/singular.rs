@@ -39,82 +39,29 @@ fn starting_at<'c>(c: &'c Comparison, a: &[f64; 6], tol: f64) -> &'c kidym::comp
         .unwrap_or_else(|| panic!("the law's configuration is feasible:\n{}", report::table(c)))
 }
 
-/// The law that crosses the wrist singularity: q5 = 0.3 − 0.6 s crosses zero at the middle
-/// sample (exactly: s(1/2) = 1/2) while q4 and q6 turn; on the singularity the pose fixes
-/// only q4 + q6, so that sample is rebuilt from both sides.
-const ACROSS: ([f64; 6], [f64; 6]) = (
-    [0.2, -0.6, 1.0, 0.4, 0.3, -0.2],
-    [0.3, -0.5, 1.1, 0.9, -0.3, 0.4],
-);
-
-/// The comparison of the joint law (a, b) over 2 s on `n` samples, its tool law built on
-/// jets by `fk`, and the configuration that follows the law.
-fn across(
-    a: [f64; 6],
-    b: [f64; 6],
-    n: usize,
-    fk: impl Fn(&[Jet; 6]) -> Pose<Jet>,
-) -> (Comparison, usize) {
+#[test]
+fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws_and_the_work_exact() {
+    // q5 = 0.3 − 0.6 s crosses zero at the middle sample while q4 and q6 turn; on the
+    // singularity the pose fixes only q4 + q6, so that sample is rebuilt from both sides
+    let (a, b) = (
+        [0.2, -0.6, 1.0, 0.4, 0.3, -0.2],
+        [0.3, -0.5, 1.1, 0.9, -0.3, 0.4],
+    );
+    let (duration, n) = (2.0, 1001);
     let options = Options {
         samples: n,
         keep_samples: true,
         ..Options::default()
     };
-    let motion = FnMotion::new(2.0, move |t| fk(&law(a, b, 2.0, t)));
-    let c = compare(&welder::Model, &motion, &options);
-    let k = (c.configurations.iter())
-        .position(|k| std::ptr::eq(k, starting_at(&c, &a, 1e-9)))
-        .unwrap();
-    (c, k)
-}
-
-/// The total work's error (comparison − law) for the law (a, b) of [`across`].
-fn work_error(a: [f64; 6], b: [f64; 6], fk: impl Fn(&[Jet; 6]) -> Pose<Jet>) -> f64 {
-    let n = 1001;
-    let (c, k) = across(a, b, n, fk);
-    c.configurations[k].measures.as_ref().unwrap().total_work - law_work(a, b, 2.0, n)
-}
-
-/// 48 laws beside [`ACROSS`], on the singularity at the middle sample as it is (b5 = −a5):
-/// 24 within 0.05 rad of it, and 24 whose numbers are each 0 to 2 ulps off it (xorshift).
-fn laws_beside() -> Vec<([f64; 6], [f64; 6])> {
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state >> 11
-    };
-    let mut laws = Vec::new();
-    for k in 0..48 {
-        let (mut a, mut b) = ACROSS;
-        for x in a.iter_mut().chain(&mut b) {
-            let r = next();
-            *x = if k < 24 {
-                *x + 0.05 * (r as f64 / (1u64 << 52) as f64 - 1.0)
-            } else {
-                f64::from_bits(x.to_bits().wrapping_add_signed((r % 5) as i64 - 2))
-            };
-        }
-        b[4] = -a[4];
-        laws.push((a, b));
-    }
-    laws
-}
-
-#[test]
-fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws() {
-    let (a, b) = ACROSS;
-    let n = 1001;
-    let (c, k) = across(a, b, n, welder::forward_kinematics);
-    let k = &c.configurations[k];
+    let c = compare(&welder::Model, &joint_motion(a, b, duration), &options);
+    let k = starting_at(&c, &a, 1e-9);
     assert_eq!(k.crossings.len(), 1, "{:?}", k.crossings);
     assert_eq!(k.crossings[0].time, 1.0);
     let s = k.samples.as_ref().unwrap();
     assert_eq!(s.len(), n);
     let mut worst = [0.0_f64; 3];
     for j in 0..n {
-        let q = law(a, b, 2.0, Jet::variable(c.time(j)));
+        let q = law(a, b, duration, Jet::variable(c.time(j)));
         for (i, x) in q.iter().enumerate() {
             worst[0] = worst[0].max(angle(s.q[6 * j + i] - x.v).abs());
             worst[1] = worst[1].max((s.qd[6 * j + i] - x.d1).abs());
@@ -128,61 +75,15 @@ fn a_sample_on_the_wrist_singularity_keeps_the_joint_laws() {
         worst[0] < 7e-13 && worst[1] < 4e-10 && worst[2] < 4e-7,
         "joint laws off by {worst:?} (value, rate, acceleration)"
     );
-}
-
-#[test]
-fn across_the_wrist_singularity_the_work_is_as_exact_as_with_the_half_angle_chain() {
-    // The total work's error here is rounding, amplified near q5 = 0 (the accelerations lose
-    // digits as 1/q5²) on the few samples next to the singularity: laws a few ulps apart
-    // spread it by ±1e-12 J. A fixed bound on one law (it was 1.5e-12 J, with the quaternion
-    // from the product of half-angle quaternions: 9.0e-13 on ACROSS) sits inside that
-    // spread — the same half-angle chain is off by up to 2.14e-12 J on the 48 laws of
-    // `laws_beside` (measured 2026-12-21). So the tool law built by `forward_kinematics`
-    // (the quaternion from the rotation matrix) is held to the chain's own accuracy,
-    // measured in the same run on the same laws: its error on ACROSS and its largest are at
-    // most the chain's largest, its median at most the chain's median. The chain is
-    // `body_poses`' torch pose, which is the old `forward_kinematics` bit for bit.
-    let chain = |q: &[Jet; 6]| welder::body_poses(q)[6];
-    let mut laws = vec![ACROSS];
-    laws.extend(laws_beside());
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let chunk = laws.len().div_ceil(threads);
-    let errors: Vec<(f64, f64)> = std::thread::scope(|scope| {
-        let jobs: Vec<_> = (laws.chunks(chunk))
-            .map(|part| {
-                scope.spawn(move || {
-                    (part.iter())
-                        .map(|&(a, b)| {
-                            let new = work_error(a, b, welder::forward_kinematics);
-                            (new, work_error(a, b, chain))
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        jobs.into_iter().flat_map(|j| j.join().unwrap()).collect()
-    });
-    let (new, old): (Vec<f64>, Vec<f64>) = errors.iter().map(|&(n, o)| (n.abs(), o.abs())).unzip();
-    let max = |e: &[f64]| e.iter().copied().fold(0.0, f64::max);
-    let median = |e: &[f64]| {
-        let mut e = e.to_vec();
-        e.sort_by(f64::total_cmp);
-        e[e.len() / 2]
-    };
+    let got = k.measures.as_ref().unwrap().total_work;
+    let want = law_work(a, b, duration, n);
     eprintln!(
-        "across the singularity, total work off by: ACROSS {:e} J (chain {:e}); \
-         {} laws max {:e} median {:e} (chain max {:e} median {:e})",
-        errors[0].0,
-        errors[0].1,
-        laws.len(),
-        max(&new),
-        median(&new),
-        max(&old),
-        median(&old)
+        "on the singularity: total work {got} J, the law's {want} J, off by {:e}",
+        got - want
     );
     assert!(
-        new[0] <= max(&old) && max(&new) <= max(&old) && median(&new) <= median(&old),
-        "total work off by {errors:?} J (the FK's, the chain's)"
+        (got - want).abs() < 1.5e-12,
+        "total work {got} J, the law's {want} J"
     );
 }
 

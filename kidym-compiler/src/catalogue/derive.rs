@@ -193,10 +193,8 @@ fn mechanics(m: &mut Mechanics, entry: &Entry, tool: BodyId) -> Result<Program, 
         Kind::PotentialEnergy => vec![m.potential_energy()],
         Kind::DissipatedPower => vec![m.dissipated_power()],
         Kind::ExternalPower => vec![m.external_power()],
-        Kind::ForwardKinematics if has_tool => m.tool_pose(tool),
-        Kind::BodyPoses => (BodyId::all(nb))
-            .flat_map(|b| m.body_pose_smooth(b))
-            .collect(),
+        Kind::ForwardKinematics if has_tool => m.body_pose(tool).to_vec(),
+        Kind::BodyPoses => BodyId::all(nb).flat_map(|b| m.body_pose(b)).collect(),
         Kind::Points => {
             let model = m.model;
             let mut out = Vec::new();

@@ -31,40 +31,10 @@ impl Mechanics<'_> {
         (wr, wp, wq)
     }
 
-    /// Pose of body `b`: `[x, y, z, qw, qx, qy, qz]`, the quaternion from the rotation
-    /// matrix ([`spatial::matrix_quaternion`]): a pose needs one `sin_cos` per joint, of
-    /// its angle, where the product of half-angle quaternions needs one more per joint.
+    /// Pose of body `b`: `[x, y, z, qw, qx, qy, qz]`.
     pub fn body_pose(&mut self, b: BodyId) -> [ExprId; 7] {
         let at = self.tree.bodies[b];
-        let (r, p, _) = self.attachment_frame(at);
-        let q = spatial::matrix_quaternion(&mut self.g, &r);
-        self.name_pose(b, p, q)
-    }
-
-    /// The tool pose of `forward_kinematics`: [`Mechanics::body_pose`] where its arithmetic
-    /// is less than [`Mechanics::body_pose_smooth`]'s (the PUMA 560: 116 against 148, and 6
-    /// `sin_cos` instead of 9, for one square root, one division and 15 selections), else
-    /// the smooth one (a planar arm, whose chain of half-angle quaternions is short).
-    pub fn tool_pose(&mut self, b: BodyId) -> Vec<ExprId> {
-        self.cheaper(
-            |m| m.body_pose_smooth(b).to_vec(),
-            |m| m.body_pose(b).to_vec(),
-        )
-    }
-
-    /// Pose of body `b` with the quaternion as the product of the joints' half-angle
-    /// quaternions: smooth in `q` (no selection), for the time derivatives of twists, and
-    /// for all bodies at once, where the quaternions share the chain's products (one
-    /// matrix-to-quaternion per body would cost a square root, a division and 15
-    /// selections each).
-    pub fn body_pose_smooth(&mut self, b: BodyId) -> [ExprId; 7] {
-        let at = self.tree.bodies[b];
         let (_, p, q) = self.attachment_frame(at);
-        self.name_pose(b, p, q)
-    }
-
-    /// Names the values of body `b`'s pose in generated code and returns it.
-    fn name_pose(&mut self, b: BodyId, p: V3, q: Q4) -> [ExprId; 7] {
         let body = &self.model.bodies[b].name;
         self.g.name3(p, &format!("p_{body}"));
         for (e, c) in q.into_iter().zip(["w", "x", "y", "z"]) {
@@ -110,7 +80,7 @@ impl Mechanics<'_> {
     /// and (if `accelerations`) their time derivatives instead.
     pub fn body_twists(&mut self, accelerations: bool) -> Vec<[ExprId; 6]> {
         let poses: Vec<[ExprId; 7]> = BodyId::all(self.model.bodies.len())
-            .map(|b| self.body_pose_smooth(b))
+            .map(|b| self.body_pose(b))
             .collect();
         let seeds = self.time_seeds();
         let flat: Vec<ExprId> = poses.iter().flatten().copied().collect();

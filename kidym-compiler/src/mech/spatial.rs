@@ -309,50 +309,6 @@ pub fn qconst(g: &mut Graph, q: [f64; 4]) -> Q4 {
     [g.cst(q[0]), g.cst(q[1]), g.cst(q[2]), g.cst(q[3])]
 }
 
-/// The unit quaternion `[w, x, y, z]` of a rotation matrix, by Shepperd's method: from the
-/// largest of `4w², 4x², 4y², 4z²`, picked by selections, which is at least 1 for a
-/// rotation, so the one square root and the one division are well conditioned; that
-/// component comes out positive.
-pub fn matrix_quaternion(g: &mut Graph, r: &M3) -> Q4 {
-    let one = g.one();
-    // 4w² = 1 + r00 + r11 + r22, 4x² = 1 + r00 − r11 − r22, … from shared partial sums
-    let (a, b) = (g.add(r[0][0], r[1][1]), g.sub(r[0][0], r[1][1]));
-    let (e, f) = (g.add(one, r[2][2]), g.sub(one, r[2][2]));
-    let big = [g.add(e, a), g.add(f, b), g.sub(f, b), g.sub(e, a)];
-    // 4wx, 4wy, 4wz and 4xy, 4xz, 4yz
-    let (s21, s02, s10) = (
-        g.sub(r[2][1], r[1][2]),
-        g.sub(r[0][2], r[2][0]),
-        g.sub(r[1][0], r[0][1]),
-    );
-    let (a01, a02, a12) = (
-        g.add(r[0][1], r[1][0]),
-        g.add(r[0][2], r[2][0]),
-        g.add(r[1][2], r[2][1]),
-    );
-    // 4·(candidate component)·[w, x, y, z], and the candidate's 4·(component)²
-    let numer = [
-        [big[0], s21, s02, s10, big[0]],
-        [s21, big[1], a01, a02, big[1]],
-        [s02, a01, big[2], a12, big[2]],
-        [s10, a02, a12, big[3], big[3]],
-    ];
-    let pick = |g: &mut Graph, c: ExprId, x: [ExprId; 5], y: [ExprId; 5]| {
-        [0, 1, 2, 3, 4].map(|k| g.select(c, x[k], y[k]))
-    };
-    let c01 = g.sub(big[0], big[1]);
-    let n01 = pick(g, c01, numer[0], numer[1]);
-    let c23 = g.sub(big[2], big[3]);
-    let n23 = pick(g, c23, numer[2], numer[3]);
-    let c = g.sub(n01[4], n23[4]);
-    let n = pick(g, c, n01, n23);
-    // component = numerator / (2 √big)
-    let root = g.sqrt(n[4]);
-    let half = g.cst(0.5);
-    let inv = g.div(half, root);
-    [0, 1, 2, 3].map(|k| g.mul(n[k], inv))
-}
-
 // # Constant transforms
 
 pub use crate::geom::Iso;
