@@ -144,18 +144,40 @@ impl Scalar for Lanes {
     fn value(self) -> f64 {
         self.0[0]
     }
+    /// The four lanes through `f64`'s batched kernel (`sin_cos_n`, the same bits as its
+    /// `sin_cos` lane by lane, as SIMD lanes) rather than one call per lane.
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        let sc = self.0.map(Scalar::sin_cos);
-        (
-            Lanes(sc.map(|x| x.0)),
-            Lanes(core::array::from_fn(|i| sc[i].1)),
-        )
+        let (s, c) = <f64 as Scalar>::sin_cos_n(self.0);
+        (Lanes(s), Lanes(c))
+    }
+    /// Each angle's four lanes through `f64`'s batched kernel.
+    #[inline(always)]
+    fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
+        let sc = x.map(Lanes::sin_cos);
+        (sc.map(|p| p.0), sc.map(|p| p.1))
+    }
+    /// The four lanes through `f64`'s batched kernel (`atan2_n`, the same bits as its
+    /// `atan2` lane by lane).
+    #[inline(always)]
+    fn atan2(self, x: Self) -> Self {
+        Lanes(<f64 as Scalar>::atan2_n(self.0, x.0))
+    }
+    /// Each pair's four lanes through `f64`'s batched kernel.
+    #[inline(always)]
+    fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
+        core::array::from_fn(|j| y[j].atan2(x[j]))
     }
     // the rest: `f64`'s own on each lane (so each lane rounds as the scalar code does)
+    #[inline(always)]
+    fn sin(self) -> Self {
+        self.sin_cos().0
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        self.sin_cos().1
+    }
     per_lane!(
-        sin,
-        cos,
         tan,
         asin,
         acos,
@@ -167,7 +189,7 @@ impl Scalar for Lanes {
         sign,
         root_of_square
     );
-    per_lane!(binary atan2, powf);
+    per_lane!(binary powf);
     #[inline(always)]
     fn compose(x: crate::Jet, _t: Self) -> Self {
         Lanes::splat(x.v)
@@ -222,6 +244,62 @@ mod tests {
             same("abs", x.abs(), &|p, _| Scalar::abs(p), a, b);
             same("sign", x.sign(), &|p, _| Scalar::sign(p), a, b);
             same("powf", x.powf(y), &|p, q| Scalar::powf(p, q), a, b);
+        }
+    }
+
+    /// The batched trigonometry of lanes (`f64`'s SIMD kernels) against `f64`'s one-angle
+    /// `sin_cos` and `atan2` on each lane, to the bit: random angles in and beyond the
+    /// kernels' range, zeros of both signs, infinities and NaN.
+    #[test]
+    fn batched_trigonometry_is_f64_s_per_lane() {
+        let mut rng = crate::test_rng::Rng(0x1a2b_3c4d);
+        let specials = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            1e-310,
+            3e5,
+            -1e9,
+        ];
+        let mut pick = |k: usize| -> f64 {
+            match k % 5 {
+                0 => specials[(rng.unit() * specials.len() as f64) as usize],
+                1 => (rng.unit() - 0.5) * 2e6,
+                _ => (rng.unit() - 0.5) * 30.0,
+            }
+        };
+        for round in 0..4000 {
+            let x: [Lanes; 3] =
+                core::array::from_fn(|j| Lanes(core::array::from_fn(|i| pick(round + 3 * j + i))));
+            let y: [Lanes; 3] = core::array::from_fn(|j| {
+                Lanes(core::array::from_fn(|i| pick(round * 7 + j + 2 * i)))
+            });
+            let (s, c) = Lanes::sin_cos_n(x);
+            let a = Lanes::atan2_n(y, x);
+            for j in 0..3 {
+                let (s1, c1) = x[j].sin_cos();
+                for i in 0..LANES {
+                    let (ws, wc) = Scalar::sin_cos(x[j].0[i]);
+                    let wa = Scalar::atan2(y[j].0[i], x[j].0[i]);
+                    for (got, want) in [(s, ws), (c, wc)].map(|(l, w)| (l[j].0[i], w)) {
+                        assert_eq!(got.to_bits(), want.to_bits(), "sin_cos_n {:e}", x[j].0[i]);
+                    }
+                    assert_eq!(s1.0[i].to_bits(), ws.to_bits());
+                    assert_eq!(c1.0[i].to_bits(), wc.to_bits());
+                    assert_eq!(x[j].sin().0[i].to_bits(), ws.to_bits());
+                    assert_eq!(x[j].cos().0[i].to_bits(), wc.to_bits());
+                    assert_eq!(
+                        a[j].0[i].to_bits(),
+                        wa.to_bits(),
+                        "atan2_n {:e} {:e}",
+                        y[j].0[i],
+                        x[j].0[i]
+                    );
+                    assert_eq!(y[j].atan2(x[j]).0[i].to_bits(), wa.to_bits());
+                }
+            }
         }
     }
 
