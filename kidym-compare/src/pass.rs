@@ -1,7 +1,7 @@
 //! The one pass over time that follows every configuration side by side.
 
 use crate::singular::{self, Sides};
-use crate::track::{Context, DOF, Limits, Solution, Track};
+use crate::track::{Context, DOF, Limits, Solution, Track, split};
 use crate::{Comparison, Configuration, Criterion, Options, Reason, select};
 use kidym_runtime::ik::{Boundary, IkError};
 use kidym_runtime::motion::ToolMotion;
@@ -80,9 +80,6 @@ pub fn compare<M: ArmModel, P: ToolMotion>(model: &M, motion: &P, options: &Opti
         n,
         h: duration / (n - 1) as f64,
         twins: (0..count).map(|c| model.wrist_twin(c)).collect(),
-        ranges,
-        max_rates,
-        bounds,
         motors: all_motors(&motors),
         keep: options.keep_samples,
         duration,
@@ -186,10 +183,9 @@ fn follow<M: ArmModel, P: ToolMotion>(
     };
     let mut out: Vec<Solution> = vec![Err(placeholder); count];
     let every = (n / 100).max(1);
-    // per sample, the paths that passed the checks before the dynamics: joints, branch,
-    // and the dynamics' inputs and outputs
+    // per sample, the paths that passed the checks before the dynamics: branch, and the
+    // dynamics' inputs (the joints' values, rates and accelerations) and outputs
     let live = tracks.len();
-    let mut joints = vec![[Jet::constant(0.0); DOF]; live];
     let mut branches = vec![0; live];
     let (mut qv, mut qd, mut qdd, mut m) = (
         vec![[0.0; DOF]; live],
@@ -283,14 +279,19 @@ fn follow<M: ArmModel, P: ToolMotion>(
                 }
                 None => chosen,
             };
-            match chosen.and_then(|(q, b)| tr.check(model, cx, k, &q).map(|()| (q, b))) {
-                Ok((q, b)) => {
+            // the joints checked where they lie (a moved result is ~200 bytes)
+            let checked = match &chosen {
+                Ok((q, _)) => tr.check(model, cx, k, q),
+                Err(_) => Ok(()),
+            };
+            match (chosen, checked) {
+                (Ok((q, b)), Ok(())) => {
                     let j = due;
-                    (joints[j], branches[j]) = (q, b);
-                    (qv[j], qd[j], qdd[j]) = (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2));
+                    branches[j] = b;
+                    (qv[j], qd[j], qdd[j]) = split(&q);
                     due += 1;
                 }
-                Err(reason) => tr.fail(t, reason),
+                (Err(reason), _) | (_, Err(reason)) => tr.fail(t, reason),
             }
         }
         // the dynamics of every path that passed the checks, at once (on SIMD lanes in
@@ -298,7 +299,8 @@ fn follow<M: ArmModel, P: ToolMotion>(
         model.inverse_dynamics_many(t, &qv[..due], &qd[..due], &qdd[..due], &mut m[..due]);
         let passed = tracks.iter_mut().filter(|tr| tr.failed.is_none());
         for (j, tr) in passed.enumerate() {
-            if let Err(reason) = tr.step(model, cx, k, t, &joints[j], branches[j], &m[j]) {
+            let state = (&qv[j], &qd[j], &qdd[j]);
+            if let Err(reason) = tr.step(model, cx, k, t, state, branches[j], &m[j]) {
                 tr.fail(t, reason);
             }
         }

@@ -28,7 +28,7 @@ pub const BALANCE_TOLERANCE: f64 = 1e-6;
 /// factor `h/90`), or the second difference before five samples were seen.
 #[derive(Default)]
 pub(crate) struct Roughness {
-    /// The powers of the last four samples, oldest first.
+    /// The powers of the last four samples, sample `k` at `k % 4` (a ring: no shifting).
     last: [[f64; DOF]; 4],
     /// How many samples were seen.
     seen: usize,
@@ -41,21 +41,28 @@ pub(crate) struct Roughness {
 impl Roughness {
     /// Sample `k`'s powers `p` (the samples come in order).
     pub(crate) fn observe(&mut self, k: usize, p: &[f64; DOF]) {
-        for (i, &x) in p.iter().enumerate() {
-            let l = |j: usize| self.last[j][i];
-            let (d, fourth) = match self.seen {
-                0 | 1 => continue,
-                2..4 => (x - 2.0 * l(3) + l(2), false),
-                _ => (x - 4.0 * l(3) + 6.0 * l(2) - 4.0 * l(1) + l(0), true),
-            };
+        let s = self.seen;
+        if s >= 2 {
+            let fourth = s >= 4;
+            // the powers 1, 2, 3, 4 samples back
+            let (b1, b2) = (&self.last[(s + 3) % 4], &self.last[(s + 2) % 4]);
+            let (b3, b4) = (&self.last[(s + 1) % 4], &self.last[s % 4]);
+            let d: [f64; DOF] = core::array::from_fn(|i| {
+                if fourth {
+                    p[i] - 4.0 * b1[i] + 6.0 * b2[i] - 4.0 * b3[i] + b4[i]
+                } else {
+                    p[i] - 2.0 * b1[i] + b2[i]
+                }
+            });
             let middle = if fourth { k - 2 } else { k - 1 };
             let better_kind = fourth && !self.fourth;
-            if better_kind || (fourth == self.fourth && d.abs() > self.worst.0) {
-                (self.worst, self.fourth) = ((d.abs(), middle, i), fourth);
+            for (i, d) in d.iter().enumerate() {
+                if (better_kind && i == 0) || (fourth == self.fourth && d.abs() > self.worst.0) {
+                    (self.worst, self.fourth) = ((d.abs(), middle, i), fourth);
+                }
             }
         }
-        self.last.rotate_left(1);
-        self.last[3] = *p;
+        self.last[s % 4] = *p;
         self.seen += 1;
     }
 }

@@ -37,21 +37,19 @@ pub(super) struct Context {
     pub(super) n: usize,
     pub(super) h: f64,
     pub(super) twins: Vec<Option<usize>>,
-    pub(super) ranges: [Option<(f64, f64)>; DOF],
-    pub(super) max_rates: [Option<f64>; DOF],
-    pub(super) bounds: [Option<f64>; DOF],
     pub(super) motors: Option<[Motor; DOF]>,
     pub(super) keep: bool,
     pub(super) duration: f64,
-    /// The same limits as plain numbers (±∞ where there is none), for the checks' fast path
+    /// The model's ranges, rate limits and drive bounds.
     pub(super) limits: Limits,
     /// [`Options::balance_tolerance`](crate::Options::balance_tolerance).
     pub(super) balance_tolerance: f64,
 }
 
-/// [`Context`]'s ranges, rate limits and drive bounds with ±∞ for "none": the checks of a
+/// The model's ranges, rate limits and drive bounds, with ±∞ for "none": the checks of a
 /// sample that passes them all are then straight-line arithmetic without a branch per
-/// coordinate.
+/// coordinate, and the detailed checks compare with the same numbers (a finite value is
+/// within ±∞, so "none" never fails).
 pub(super) struct Limits {
     lo: [f64; DOF],
     hi: [f64; DOF],
@@ -73,6 +71,12 @@ impl Limits {
             drive: bounds.map(|b| b.unwrap_or(inf)),
         }
     }
+}
+
+/// A sample's joint values, rates and accelerations: the parts of its jets.
+#[inline(always)]
+pub(super) fn split(q: &[Jet; DOF]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
+    (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2))
 }
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
@@ -257,7 +261,7 @@ impl Track {
         }
         let near = |s: &Solution| s.as_ref().ok().map(|s| toward(s, &self.prev));
         let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
-        match (near(own), twin, *own) {
+        match (near(own), twin, own) {
             (Some(a), Some((b, tb)), _) => {
                 let (da, db) = (distance(&a, &self.prev), distance(&b, &self.prev));
                 if (a[4].v - b[4].v).abs() < 1e-9 {
@@ -285,12 +289,12 @@ impl Track {
             // the own branch fails: the twin only if the path continues into it
             (None, Some((b, tb)), Err(e)) => {
                 if self.unexplained(cx, &b).1 > JUMP_TOLERANCE {
-                    Err(Reason::Ik(e))
+                    Err(Reason::Ik(*e))
                 } else {
                     Ok((b, tb))
                 }
             }
-            (None, _, Err(e)) => Err(Reason::Ik(e)),
+            (None, _, Err(e)) => Err(Reason::Ik(*e)),
             (None, _, Ok(_)) => Err(Reason::NotFinite {
                 quantity: "joint vector".to_string(),
             }),
@@ -400,20 +404,20 @@ impl Track {
                 });
             }
         }
+        // the joints are finite here: an absent limit (±∞) never fails
+        let l = &cx.limits;
         for (i, x) in q.iter().enumerate() {
             let (value, rate) = (x.v, x.d1);
-            if let Some((lo, hi)) = cx.ranges[i]
-                && !(lo <= value && value <= hi)
-            {
+            let (lo, hi) = (l.lo[i], l.hi[i]);
+            if !(lo <= value && value <= hi) {
                 return Err(Reason::Range {
                     coordinate: name(i),
                     value,
                     range: (lo, hi),
                 });
             }
-            if let Some(limit) = cx.max_rates[i]
-                && rate.abs() > limit
-            {
+            let limit = l.rate[i];
+            if rate.abs() > limit {
                 return Err(Reason::Rate {
                     coordinate: name(i),
                     rate,
@@ -424,9 +428,9 @@ impl Track {
         Ok(())
     }
 
-    /// Sample `k` at time `t`, the joints `q` in IK branch `branch`, which passed
-    /// [`Track::check`], and their drive values `m`: the checks of the dynamics, and
-    /// accumulation.
+    /// Sample `k` at time `t`, the joints `(qv, qd, qdd)` (values, rates, accelerations:
+    /// [`split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
+    /// values `m`: the checks of the dynamics, and accumulation.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn step<M: ArmModel>(
         &mut self,
@@ -434,13 +438,10 @@ impl Track {
         cx: &Context,
         k: usize,
         t: f64,
-        q: &[Jet; DOF],
+        (qv, qd, qdd): (&[f64; DOF], &[f64; DOF], &[f64; DOF]),
         branch: usize,
         m: &[f64; DOF],
     ) -> Result<(), Reason> {
-        let qv = q.map(|x| x.v);
-        let qd = q.map(|x| x.d1);
-        let qdd = q.map(|x| x.d2);
         // all finite and within their bounds (a missing bound is +∞, which ∞ does not
         // exceed: hence the finiteness): one branch for the sample
         let within = (0..DOF).fold(true, |ok, i| {
@@ -452,9 +453,8 @@ impl Track {
                     quantity: format!("drive value {}", model.drive_name(i)),
                 });
             }
-            if let Some(bound) = cx.bounds[i]
-                && value.abs() > bound
-            {
+            let bound = cx.limits.drive[i];
+            if value.abs() > bound {
                 return Err(Reason::Drive {
                     drive: model.drive_name(i).to_string(),
                     value,
@@ -462,8 +462,8 @@ impl Track {
                 });
             }
         }
-        let dissipated = model.dissipated_power(&qv, &qd);
-        let external = model.external_power(t, &qv, &qd);
+        let dissipated = model.dissipated_power(qv, qd);
+        let external = model.external_power(t, qv, qd);
         if !dissipated.is_finite() || !external.is_finite() {
             return Err(Reason::NotFinite {
                 quantity: "dissipated or external power".to_string(),
@@ -471,7 +471,7 @@ impl Track {
         }
         let first_or_last = k == 0 || k + 1 == cx.n;
         let energies = if first_or_last {
-            let e = [model.kinetic_energy(&qv, &qd), model.potential_energy(&qv)];
+            let e = [model.kinetic_energy(qv, qd), model.potential_energy(qv)];
             if !e[0].is_finite() || !e[1].is_finite() {
                 return Err(Reason::NotFinite {
                     quantity: "kinetic or potential energy".to_string(),
@@ -513,9 +513,9 @@ impl Track {
             s.energies[2..].copy_from_slice(&energies);
         }
         if let Some(sm) = &mut self.samples {
-            sm.q.extend_from_slice(&qv);
-            sm.qd.extend_from_slice(&qd);
-            sm.qdd.extend_from_slice(&qdd);
+            sm.q.extend_from_slice(qv);
+            sm.qd.extend_from_slice(qd);
+            sm.qdd.extend_from_slice(qdd);
             sm.drive.extend_from_slice(m);
         }
         if branch != self.branch {
@@ -531,11 +531,11 @@ impl Track {
             });
             self.branch = branch;
         }
-        self.prev = qv;
-        self.prev_rate = qd;
-        self.prev_acc = qdd;
+        self.prev = *qv;
+        self.prev_rate = *qd;
+        self.prev_acc = *qdd;
         if k == 0 {
-            self.start = Some(qv);
+            self.start = Some(*qv);
         }
         Ok(())
     }

@@ -98,9 +98,6 @@ fn the_fast_path_passes_exactly_the_samples_the_detailed_checks_pass() {
         n: 101,
         h,
         twins: vec![None],
-        ranges,
-        max_rates,
-        bounds: [None; DOF],
         motors: None,
         keep: false,
         duration: 1.0,
@@ -156,16 +153,14 @@ fn a_non_finite_drive_value_fails_with_or_without_a_bound() {
         n: 3,
         h: 0.5,
         twins: vec![None],
-        ranges: [None; DOF],
-        max_rates: [None; DOF],
-        bounds,
         motors: None,
         keep: false,
         duration: 1.0,
         limits: Limits::new(&[None; DOF], &[None; DOF], &bounds),
         balance_tolerance: crate::BALANCE_TOLERANCE,
     };
-    let q = [Jet::constant(0.1); DOF];
+    let q = split(&[Jet::constant(0.1); DOF]);
+    let q = (&q.0, &q.1, &q.2);
     for (i, bad) in [
         (1, f64::INFINITY),
         (2, f64::NEG_INFINITY),
@@ -175,7 +170,7 @@ fn a_non_finite_drive_value_fails_with_or_without_a_bound() {
         let mut m = [1.0; DOF];
         m[i] = bad;
         let mut tr = Track::new(0, cx.n, false);
-        let got = tr.step(&Names, &cx, 1, 0.5, &q, 0, &m);
+        let got = tr.step(&Names, &cx, 1, 0.5, q, 0, &m);
         assert!(
             matches!(got, Err(Reason::NotFinite { .. })),
             "drive {i} = {bad}: {got:?}"
@@ -188,7 +183,7 @@ fn a_non_finite_drive_value_fails_with_or_without_a_bound() {
         &cx,
         1,
         0.5,
-        &q,
+        q,
         0,
         &[11.0, 1e300, 0.0, 0.0, 0.0, 0.0],
     );
@@ -198,7 +193,7 @@ fn a_non_finite_drive_value_fails_with_or_without_a_bound() {
         &cx,
         1,
         0.5,
-        &q,
+        q,
         0,
         &[-10.0, 1e300, 0.0, 0.0, 0.0, 0.0],
     );
