@@ -24,6 +24,7 @@ mod fast_atan2;
 mod fast_sin_cos;
 pub mod ik;
 mod jet;
+mod jet_lanes;
 mod lanes;
 mod model;
 pub mod motion;
@@ -35,6 +36,7 @@ pub mod tape;
 mod test_rng;
 
 pub use jet::Jet;
+pub use jet_lanes::JetLanes;
 pub use lanes::{LANES, Lanes};
 pub use model::{ArmModel, Model, Motor};
 pub use pose::{Pose, Twist};
