@@ -181,10 +181,18 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
     const TURN: f64 = 2.0 * PI;
     const PER_TURN: f64 = 1.0 / TURN;
     let v = x.value();
+    // within half a turn of the hint: no whole turn toward it (the rounding below gives
+    // +0, and the shift by +0 is kept, for its bits: −0 + 0 is +0)
+    let near_hint = (near - v).abs() * PER_TURN < 0.5;
     if let Some((lo, hi)) = range {
         // the common case: a range narrower than a turn that already holds the angle
         if hi - lo < TURN && lo <= v && v <= hi {
             return x;
+        }
+        // a wider range that holds it: 0 lies between the turns that fit, so the clamp
+        // keeps the hint's 0
+        if near_hint && lo <= v && v <= hi {
+            return x.shifted(0.0);
         }
         let k_lo = ceil((lo - v) * PER_TURN);
         let k_hi = floor((hi - v) * PER_TURN);
@@ -192,6 +200,9 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
             let k = round((near - v) * PER_TURN).clamp(k_lo, k_hi);
             return x.shifted(TURN * k);
         }
+    }
+    if near_hint {
+        return x.shifted(0.0);
     }
     x.shifted(TURN * round((near - v) * PER_TURN))
 }
@@ -302,6 +313,71 @@ mod tests {
         // a range wider than 2π: the representative nearest to the hint
         assert!((fit(1.0, Some((-10.0, 10.0)), 6.0) - (1.0 + 2.0 * PI)).abs() < 1e-15);
         assert!((unwrap_near(3.1, -3.1) - (3.1 - 2.0 * PI)).abs() < 1e-15);
+    }
+
+    /// `fit` as it was before its shortcuts for an angle within half a turn of the hint:
+    /// the shortcuts give the same bits.
+    fn fit_in_full(x: f64, range: Option<(f64, f64)>, near: f64) -> f64 {
+        const TURN: f64 = 2.0 * PI;
+        const PER_TURN: f64 = 1.0 / TURN;
+        if let Some((lo, hi)) = range {
+            if hi - lo < TURN && lo <= x && x <= hi {
+                return x;
+            }
+            let k_lo = ceil((lo - x) * PER_TURN);
+            let k_hi = floor((hi - x) * PER_TURN);
+            if k_lo <= k_hi {
+                let k = round((near - x) * PER_TURN).clamp(k_lo, k_hi);
+                return x + TURN * k;
+            }
+        }
+        x + TURN * round((near - x) * PER_TURN)
+    }
+
+    #[test]
+    fn fit_s_shortcuts_keep_the_bits() {
+        let mut rng = crate::test_rng::Rng(0x5151_7a7a_0101_3c3c);
+        let ranges = [
+            None,
+            Some((-PI, PI)),
+            Some((-1.5 * PI, 1.5 * PI)),
+            Some((-10.0, 10.0)),
+            Some((-3.0, 0.5)),
+            Some((0.2, 30.0)),
+        ];
+        let edges = [
+            0.0,
+            -0.0,
+            PI,
+            -PI,
+            0.5 * PI,
+            1e-300,
+            f64::NAN,
+            f64::INFINITY,
+        ];
+        let pick = |rng: &mut crate::test_rng::Rng| {
+            if rng.unit() < 0.15 {
+                edges[(rng.unit() * edges.len() as f64) as usize]
+            } else {
+                (rng.unit() - 0.5) * 40.0
+            }
+        };
+        for _ in 0..200_000 {
+            let x = pick(&mut rng);
+            // hints near the angle (the shortcut) and far from it
+            let near = if rng.unit() < 0.5 {
+                x + (rng.unit() - 0.5) * 6.4
+            } else {
+                pick(&mut rng)
+            };
+            for r in ranges {
+                let (got, want) = (fit(x, r, near), fit_in_full(x, r, near));
+                assert!(
+                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                    "fit({x:e}, {r:?}, {near:e}) = {got:e}, not {want:e}"
+                );
+            }
+        }
     }
 
     #[test]
