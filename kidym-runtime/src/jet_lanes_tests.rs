@@ -87,13 +87,8 @@ fn every_operation_is_jet_s_in_every_lane() {
         let c = jet(&mut rng).v;
         for (name, fl, fj) in unary {
             let got = fl(la);
-            for i in 0..LANES {
-                assert!(
-                    same(got.lane(i), fj(a[i])),
-                    "{name} {:?}: {:?}",
-                    a[i],
-                    got.lane(i)
-                );
+            for (i, &x) in a.iter().enumerate() {
+                assert!(same(got.lane(i), fj(x)), "{name} {x:?}: {:?}", got.lane(i));
             }
         }
         for (name, fl, fj) in binary {
@@ -103,15 +98,16 @@ fn every_operation_is_jet_s_in_every_lane() {
                 assert!(same(got.lane(i), want), "{name} {:?} {:?}", a[i], b[i]);
             }
         }
-        let mixed: [(JetLanes, fn(Jet, f64) -> Jet); 4] = [
+        type Mixed = (JetLanes, fn(Jet, f64) -> Jet);
+        let mixed: [Mixed; 4] = [
             (la + c, |x, c| x + c),
             (la - c, |x, c| x - c),
             (la * c, |x, c| x * c),
             (la / c, |x, c| x / c),
         ];
         for (k, (got, f)) in mixed.into_iter().enumerate() {
-            for i in 0..LANES {
-                assert!(same(got.lane(i), f(a[i], c)), "mixed {k} {:?} {c}", a[i]);
+            for (i, &x) in a.iter().enumerate() {
+                assert!(same(got.lane(i), f(x, c)), "mixed {k} {x:?} {c}");
             }
         }
         // the batched forms, as generated code calls them
@@ -149,12 +145,12 @@ fn singular_points_are_jet_s_too() {
     ];
     let la = JetLanes::from_jets(a);
     let zero = JetLanes::cst(0.0);
-    for i in 0..LANES {
-        assert!(same(la.sqrt().lane(i), a[i].sqrt()));
-        assert!(same(la.atan2(zero).lane(i), a[i].atan2(Jet::constant(0.0))));
-        assert!(same(la.asin().lane(i), a[i].asin()));
-        assert!(same((la / zero).lane(i), a[i] / Jet::constant(0.0)));
-        assert!(same(la.root_of_square().lane(i), a[i].root_of_square()));
+    for (i, &x) in a.iter().enumerate() {
+        assert!(same(la.sqrt().lane(i), x.sqrt()));
+        assert!(same(la.atan2(zero).lane(i), x.atan2(Jet::constant(0.0))));
+        assert!(same(la.asin().lane(i), x.asin()));
+        assert!(same((la / zero).lane(i), x / Jet::constant(0.0)));
+        assert!(same(la.root_of_square().lane(i), x.root_of_square()));
     }
     assert!(!la.sqrt().lane(0).is_finite());
 }
