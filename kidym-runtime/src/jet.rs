@@ -268,21 +268,21 @@ impl Scalar for Jet {
     }
 
     /// The values' sines and cosines in one batched `f64` call, then each jet's chain rule.
+    /// Index loops rather than `array::map`, which the compiler leaves as an out-of-line
+    /// call copying the arrays in and out once `N` is large (callgrind, PUMA `ik_all`).
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        let (s, c) = <f64 as Scalar>::sin_cos_n(x.map(|j| j.v));
-        let mut i = 0;
-        let sines = x.map(|j| {
-            let r = j.chain(s[i], c[i], -s[i]);
-            i += 1;
-            r
-        });
-        let mut i = 0;
-        let cosines = x.map(|j| {
-            let r = j.chain(c[i], -s[i], -c[i]);
-            i += 1;
-            r
-        });
+        let mut v = [0.0; N];
+        for i in 0..N {
+            v[i] = x[i].v;
+        }
+        let (s, c) = <f64 as Scalar>::sin_cos_n(v);
+        let mut sines = [Jet::constant(0.0); N];
+        let mut cosines = [Jet::constant(0.0); N];
+        for i in 0..N {
+            sines[i] = x[i].chain(s[i], c[i], -s[i]);
+            cosines[i] = x[i].chain(c[i], -s[i], -c[i]);
+        }
         (sines, cosines)
     }
 
@@ -326,16 +326,21 @@ impl Scalar for Jet {
         atan2_rates(self, x, Scalar::atan2(self.v, x.v))
     }
 
-    /// The values' angles in one batched `f64` call, then each pair's derivatives.
+    /// The values' angles in one batched `f64` call, then each pair's derivatives (index
+    /// loops, as in `sin_cos_n`).
     #[inline(always)]
     fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
-        let v = <f64 as Scalar>::atan2_n(y.map(|j| j.v), x.map(|j| j.v));
-        let mut i = 0;
-        y.map(|y| {
-            let r = atan2_rates(y, x[i], v[i]);
-            i += 1;
-            r
-        })
+        let (mut yv, mut xv) = ([0.0; N], [0.0; N]);
+        for i in 0..N {
+            yv[i] = y[i].v;
+            xv[i] = x[i].v;
+        }
+        let v = <f64 as Scalar>::atan2_n(yv, xv);
+        let mut r = [Jet::constant(0.0); N];
+        for i in 0..N {
+            r[i] = atan2_rates(y[i], x[i], v[i]);
+        }
+        r
     }
 
     /// From `y² = x`: `y' = x'/(2y)`, `y'' = (x'' − 2y'²)/(2y)`, with one division.
