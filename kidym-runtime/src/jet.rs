@@ -126,7 +126,7 @@ impl Add for Jet {
     type Output = Jet;
     #[inline(always)]
     fn add(self, b: Jet) -> Jet {
-        Jet::new(self.v + b.v, self.d1 + b.d1, self.d2 + b.d2)
+        pair::add(self, b)
     }
 }
 
@@ -134,20 +134,16 @@ impl Sub for Jet {
     type Output = Jet;
     #[inline(always)]
     fn sub(self, b: Jet) -> Jet {
-        Jet::new(self.v - b.v, self.d1 - b.d1, self.d2 - b.d2)
+        pair::sub(self, b)
     }
 }
 
 impl Mul for Jet {
     type Output = Jet;
-    /// `(ab)' = a'b + ab'`, `(ab)'' = a''b + 2a'b' + ab''`.
+    /// `(ab)' = a'b + ab'`, `(ab)'' = a''b + 2a'b' + ab''`, summed in that order.
     #[inline(always)]
     fn mul(self, b: Jet) -> Jet {
-        Jet::new(
-            self.v * b.v,
-            self.d1 * b.v + self.v * b.d1,
-            self.d2 * b.v + 2.0 * (self.d1 * b.d1) + self.v * b.d2,
-        )
+        pair::mul(self, b)
     }
 }
 
@@ -202,7 +198,7 @@ impl Mul<f64> for Jet {
     type Output = Jet;
     #[inline(always)]
     fn mul(self, c: f64) -> Jet {
-        Jet::new(self.v * c, self.d1 * c, self.d2 * c)
+        pair::scale(self, c)
     }
 }
 
@@ -445,4 +441,94 @@ fn atan2_rates(y: Jet, x: Jet, v: f64) -> Jet {
     let t1 = (x.v * y.d1 - y.v * x.d1) * r;
     let t2 = (x.v * y.d2 - y.v * x.d2 - 2.0 * t1 * (x.v * x.d1 + y.v * y.d1)) * r;
     Jet::new(v, t1, t2)
+}
+
+/// The jet operations with the two derivatives as one SSE2 register (`x86-64`), or as plain
+/// `f64` elsewhere: the same operations in the same order, so the same bits either way.
+/// The value is always a scalar `f64` operation of its own (its bits are `f64`'s).
+mod pair {
+    use super::Jet;
+
+    #[cfg(target_arch = "x86_64")]
+    mod imp {
+        use super::Jet;
+        use core::arch::x86_64::{
+            __m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_set_pd, _mm_set1_pd, _mm_sub_pd,
+            _mm_unpackhi_pd, _mm_unpacklo_pd,
+        };
+        // SAFETY (every `unsafe` below): SSE2 is part of every x86-64 target (its
+        // baseline), the only requirement of these intrinsics; they touch no memory.
+
+        /// `(d1, d2)` as one register.
+        #[inline(always)]
+        fn d(j: Jet) -> __m128d {
+            unsafe { _mm_set_pd(j.d2, j.d1) }
+        }
+
+        /// The jet of value `v` and derivatives `d`.
+        #[inline(always)]
+        fn jet(v: f64, d: __m128d) -> Jet {
+            unsafe { Jet::new(v, _mm_cvtsd_f64(d), _mm_cvtsd_f64(_mm_unpackhi_pd(d, d))) }
+        }
+
+        #[inline(always)]
+        pub fn add(a: Jet, b: Jet) -> Jet {
+            jet(a.v + b.v, unsafe { _mm_add_pd(d(a), d(b)) })
+        }
+
+        #[inline(always)]
+        pub fn sub(a: Jet, b: Jet) -> Jet {
+            jet(a.v - b.v, unsafe { _mm_sub_pd(d(a), d(b)) })
+        }
+
+        #[inline(always)]
+        pub fn scale(a: Jet, c: f64) -> Jet {
+            jet(a.v * c, unsafe { _mm_mul_pd(d(a), _mm_set1_pd(c)) })
+        }
+
+        /// `(a'b + [−0, 2a'b']) + ab'`: the `−0` adds nothing to the first derivative (it is
+        /// the identity of `+`, signed zeros included), so each part is summed as in the
+        /// scalar form.
+        #[inline(always)]
+        pub fn mul(a: Jet, b: Jet) -> Jet {
+            unsafe {
+                let (ad, bd) = (d(a), d(b));
+                let p = _mm_mul_pd(ad, bd);
+                let cross = _mm_unpacklo_pd(_mm_set1_pd(-0.0), p);
+                let s = _mm_add_pd(_mm_mul_pd(ad, _mm_set1_pd(b.v)), _mm_add_pd(cross, cross));
+                jet(a.v * b.v, _mm_add_pd(s, _mm_mul_pd(_mm_set1_pd(a.v), bd)))
+            }
+        }
+    }
+
+    #[cfg(not(target_arch = "x86_64"))]
+    mod imp {
+        use super::Jet;
+
+        #[inline(always)]
+        pub fn add(a: Jet, b: Jet) -> Jet {
+            Jet::new(a.v + b.v, a.d1 + b.d1, a.d2 + b.d2)
+        }
+
+        #[inline(always)]
+        pub fn sub(a: Jet, b: Jet) -> Jet {
+            Jet::new(a.v - b.v, a.d1 - b.d1, a.d2 - b.d2)
+        }
+
+        #[inline(always)]
+        pub fn scale(a: Jet, c: f64) -> Jet {
+            Jet::new(a.v * c, a.d1 * c, a.d2 * c)
+        }
+
+        #[inline(always)]
+        pub fn mul(a: Jet, b: Jet) -> Jet {
+            Jet::new(
+                a.v * b.v,
+                a.d1 * b.v + a.v * b.d1,
+                a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2,
+            )
+        }
+    }
+
+    pub use imp::{add, mul, scale, sub};
 }

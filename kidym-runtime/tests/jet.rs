@@ -431,3 +431,66 @@ fn mixed_operations_are_cheap_and_exact() {
     assert_eq!(x * 2.0, x * Jet::cst(2.0));
     assert_eq!(x + 1.0, x + Jet::cst(1.0));
 }
+
+/// Jets whose parts are drawn from awkward values (signed zeros, subnormals, huge values,
+/// infinities, NaN) and random ones.
+fn awkward_jets(rng: &mut Rng, n: usize) -> Vec<Jet> {
+    const AWKWARD: [f64; 10] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.5,
+        5e-324,
+        1e-300,
+        1e300,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+    ];
+    let part = |rng: &mut Rng| {
+        let k = (rng.next_u64() % 20) as usize;
+        if k < AWKWARD.len() {
+            AWKWARD[k]
+        } else {
+            rng.uniform(-3.0, 3.0)
+        }
+    };
+    (0..n)
+        .map(|_| Jet::new(part(rng), part(rng), part(rng)))
+        .collect()
+}
+
+#[track_caller]
+fn same_jet_bits(what: &str, got: Jet, want: [f64; 3]) {
+    for (k, (g, w)) in [got.v, got.d1, got.d2].iter().zip(want).enumerate() {
+        assert!(
+            g.to_bits() == w.to_bits() || (g.is_nan() && w.is_nan()),
+            "{what}: part {k} is {g:e}, the scalar formula gives {w:e} ({got:?})"
+        );
+    }
+}
+
+/// The arithmetic runs two parts per SIMD register on x86-64; each part must still be the
+/// scalar chain rule summed in its documented order, to the bit (signed zeros included), so
+/// that a layout change cannot move the derivatives.
+#[test]
+fn arithmetic_parts_are_the_scalar_formulas_bit_for_bit() {
+    let mut rng = Rng(23);
+    let jets = awkward_jets(&mut rng, 400);
+    for (&a, &b) in jets.iter().zip(jets.iter().rev()) {
+        let what = format!("{a:?}, {b:?}");
+        same_jet_bits(&what, a + b, [a.v + b.v, a.d1 + b.d1, a.d2 + b.d2]);
+        same_jet_bits(&what, a - b, [a.v - b.v, a.d1 - b.d1, a.d2 - b.d2]);
+        same_jet_bits(&what, a * b.v, [a.v * b.v, a.d1 * b.v, a.d2 * b.v]);
+        same_jet_bits(
+            &what,
+            a * b,
+            [
+                a.v * b.v,
+                a.d1 * b.v + a.v * b.d1,
+                a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2,
+            ],
+        );
+        same_jet_bits(&what, -a, [-a.v, -a.d1, -a.d2]);
+    }
+}
