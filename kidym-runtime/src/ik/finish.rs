@@ -136,29 +136,39 @@ pub fn finish_checked<S: Scalar>(
             return Err(IkError::OutOfReach { boundary: *b, by });
         }
     }
-    let mut q = solution.q;
-    for i in 0..6 {
-        let rates = solution.q[i].rates();
-        if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
-            let rate = rates[0].max(rates[1]);
-            // the boundary whose spread is smallest; unbounded rates are its doing only
-            // near it
-            let k = (0..3)
-                .min_by(|&a, &b| {
-                    (solution.spread[a].value()).total_cmp(&solution.spread[b].value())
-                })
-                .unwrap_or(0);
-            if solution.spread[k].value() > SINGULAR_SPREAD {
-                return Err(IkError::TooFast { rate });
+    // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
+    // culprit is looked for only when there is one.
+    let too_fast = solution.q.iter().fold(false, |any, x| {
+        let r = x.rates();
+        any | (r[0] > MAX_RATE[0]) | (r[1] > MAX_RATE[1])
+    });
+    if too_fast {
+        for i in 0..6 {
+            let rates = solution.q[i].rates();
+            if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
+                let rate = rates[0].max(rates[1]);
+                // the boundary whose spread is smallest; unbounded rates are its doing only
+                // near it
+                let k = (0..3)
+                    .min_by(|&a, &b| {
+                        (solution.spread[a].value()).total_cmp(&solution.spread[b].value())
+                    })
+                    .unwrap_or(0);
+                if solution.spread[k].value() > SINGULAR_SPREAD {
+                    return Err(IkError::TooFast { rate });
+                }
+                return Err(IkError::Singular {
+                    boundary: boundaries[k],
+                    rate,
+                });
             }
-            return Err(IkError::Singular {
-                boundary: boundaries[k],
-                rate,
-            });
         }
-        q[i] = fit(solution.q[i], ranges[i], hint[i]);
     }
-    Ok(q)
+    // Every joint checked before any is fitted (fitting cannot fail), and the six fits
+    // written straight into the result: copying a `[Jet; 6]` in and out was a sixth of a
+    // jet `ik_all` (callgrind).
+    let f = |i: usize| fit(solution.q[i], ranges[i], hint[i]);
+    Ok([f(0), f(1), f(2), f(3), f(4), f(5)])
 }
 
 /// A pose farther than this from the base (m) is out of reach by its distance (where the
