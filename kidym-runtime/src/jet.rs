@@ -488,15 +488,27 @@ mod pair {
 
         /// `(a'b + [−0, 2a'b']) + ab'`: the `−0` adds nothing to the first derivative (it is
         /// the identity of `+`, signed zeros included), so each part is summed as in the
-        /// scalar form.
+        /// scalar form. Built with FMA (`-C target-cpu=native` on most x86-64 since 2013),
+        /// both sums are fused multiply-adds instead: one rounding fewer per part, so the
+        /// derivatives may differ from other builds' in the last bits (the values cannot).
         #[inline(always)]
         pub fn mul(a: Jet, b: Jet) -> Jet {
             unsafe {
                 let (ad, bd) = (d(a), d(b));
                 let p = _mm_mul_pd(ad, bd);
                 let cross = _mm_unpacklo_pd(_mm_set1_pd(-0.0), p);
-                let s = _mm_add_pd(_mm_mul_pd(ad, _mm_set1_pd(b.v)), _mm_add_pd(cross, cross));
-                jet(a.v * b.v, _mm_add_pd(s, _mm_mul_pd(_mm_set1_pd(a.v), bd)))
+                let (bv, av) = (_mm_set1_pd(b.v), _mm_set1_pd(a.v));
+                #[cfg(target_feature = "fma")]
+                let d = {
+                    use core::arch::x86_64::_mm_fmadd_pd;
+                    _mm_fmadd_pd(av, bd, _mm_fmadd_pd(ad, bv, _mm_add_pd(cross, cross)))
+                };
+                #[cfg(not(target_feature = "fma"))]
+                let d = _mm_add_pd(
+                    _mm_add_pd(_mm_mul_pd(ad, bv), _mm_add_pd(cross, cross)),
+                    _mm_mul_pd(av, bd),
+                );
+                jet(a.v * b.v, d)
             }
         }
     }

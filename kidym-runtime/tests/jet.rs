@@ -470,6 +470,24 @@ fn same_jet_bits(what: &str, got: Jet, want: [f64; 3]) {
     }
 }
 
+/// The product rule as `Jet` documents it: summed in this order, or with fused
+/// multiply-adds in builds with FMA.
+fn product(a: Jet, b: Jet) -> [f64; 3] {
+    if cfg!(all(target_arch = "x86_64", target_feature = "fma")) {
+        [
+            a.v * b.v,
+            a.v.mul_add(b.d1, a.d1 * b.v),
+            a.v.mul_add(b.d2, a.d2.mul_add(b.v, 2.0 * (a.d1 * b.d1))),
+        ]
+    } else {
+        [
+            a.v * b.v,
+            a.d1 * b.v + a.v * b.d1,
+            a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2,
+        ]
+    }
+}
+
 /// The arithmetic runs two parts per SIMD register on x86-64; each part must still be the
 /// scalar chain rule summed in its documented order, to the bit (signed zeros included), so
 /// that a layout change cannot move the derivatives.
@@ -482,15 +500,7 @@ fn arithmetic_parts_are_the_scalar_formulas_bit_for_bit() {
         same_jet_bits(&what, a + b, [a.v + b.v, a.d1 + b.d1, a.d2 + b.d2]);
         same_jet_bits(&what, a - b, [a.v - b.v, a.d1 - b.d1, a.d2 - b.d2]);
         same_jet_bits(&what, a * b.v, [a.v * b.v, a.d1 * b.v, a.d2 * b.v]);
-        same_jet_bits(
-            &what,
-            a * b,
-            [
-                a.v * b.v,
-                a.d1 * b.v + a.v * b.d1,
-                a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2,
-            ],
-        );
+        same_jet_bits(&what, a * b, product(a, b));
         same_jet_bits(&what, -a, [-a.v, -a.d1, -a.d2]);
     }
 }
