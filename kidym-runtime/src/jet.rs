@@ -5,6 +5,8 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::Scalar;
 
+mod pair;
+
 /// A number together with its first and second derivative with respect to time.
 ///
 /// Evaluating code written against [`Scalar`] on jets of the inputs gives every result with
@@ -16,6 +18,12 @@ use crate::Scalar;
 /// **Values match `f64` bit for bit.** The value part of every operation is computed by the
 /// very `f64` operation or `f64` [`Scalar`] method (the `libm` functions), so a jet evaluation
 /// takes the same branches and produces the same values as a plain one.
+///
+/// **Derivatives** are the chain rule's formulas in a fixed order of operations, so every
+/// build gives the same bits — on x86-64 the two derivative parts of `+`, `−` and `×` share
+/// one SSE2 register, in the same order. The exception is a build with FMA enabled
+/// (`-C target-cpu=native` on most x86-64): there a product's derivative parts are fused
+/// multiply-adds, one rounding fewer, and may differ from other builds' in the last bits.
 ///
 /// **Singular points.** Where a derivative is infinite — `sqrt` at 0, `asin`/`acos` at ±1,
 /// `atan2` at the origin, `ln` at 0 — the derivative parts come out infinite or NaN instead of
@@ -126,7 +134,7 @@ impl Add for Jet {
     type Output = Jet;
     #[inline(always)]
     fn add(self, b: Jet) -> Jet {
-        Jet::new(self.v + b.v, self.d1 + b.d1, self.d2 + b.d2)
+        pair::add(self, b)
     }
 }
 
@@ -134,20 +142,16 @@ impl Sub for Jet {
     type Output = Jet;
     #[inline(always)]
     fn sub(self, b: Jet) -> Jet {
-        Jet::new(self.v - b.v, self.d1 - b.d1, self.d2 - b.d2)
+        pair::sub(self, b)
     }
 }
 
 impl Mul for Jet {
     type Output = Jet;
-    /// `(ab)' = a'b + ab'`, `(ab)'' = a''b + 2a'b' + ab''`.
+    /// `(ab)' = a'b + ab'`, `(ab)'' = a''b + 2a'b' + ab''`, summed in that order.
     #[inline(always)]
     fn mul(self, b: Jet) -> Jet {
-        Jet::new(
-            self.v * b.v,
-            self.d1 * b.v + self.v * b.d1,
-            self.d2 * b.v + 2.0 * (self.d1 * b.d1) + self.v * b.d2,
-        )
+        pair::mul(self, b)
     }
 }
 
@@ -202,7 +206,7 @@ impl Mul<f64> for Jet {
     type Output = Jet;
     #[inline(always)]
     fn mul(self, c: f64) -> Jet {
-        Jet::new(self.v * c, self.d1 * c, self.d2 * c)
+        pair::scale(self, c)
     }
 }
 
@@ -268,21 +272,21 @@ impl Scalar for Jet {
     }
 
     /// The values' sines and cosines in one batched `f64` call, then each jet's chain rule.
+    /// Index loops rather than `array::map`, which the compiler leaves as an out-of-line
+    /// call copying the arrays in and out once `N` is large (callgrind, PUMA `ik_all`).
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        let (s, c) = <f64 as Scalar>::sin_cos_n(x.map(|j| j.v));
-        let mut i = 0;
-        let sines = x.map(|j| {
-            let r = j.chain(s[i], c[i], -s[i]);
-            i += 1;
-            r
-        });
-        let mut i = 0;
-        let cosines = x.map(|j| {
-            let r = j.chain(c[i], -s[i], -c[i]);
-            i += 1;
-            r
-        });
+        let mut v = [0.0; N];
+        for i in 0..N {
+            v[i] = x[i].v;
+        }
+        let (s, c) = <f64 as Scalar>::sin_cos_n(v);
+        let mut sines = [Jet::constant(0.0); N];
+        let mut cosines = [Jet::constant(0.0); N];
+        for i in 0..N {
+            sines[i] = x[i].chain(s[i], c[i], -s[i]);
+            cosines[i] = x[i].chain(c[i], -s[i], -c[i]);
+        }
         (sines, cosines)
     }
 
@@ -326,16 +330,21 @@ impl Scalar for Jet {
         atan2_rates(self, x, Scalar::atan2(self.v, x.v))
     }
 
-    /// The values' angles in one batched `f64` call, then each pair's derivatives.
+    /// The values' angles in one batched `f64` call, then each pair's derivatives (index
+    /// loops, as in `sin_cos_n`).
     #[inline(always)]
     fn atan2_n<const N: usize>(y: [Self; N], x: [Self; N]) -> [Self; N] {
-        let v = <f64 as Scalar>::atan2_n(y.map(|j| j.v), x.map(|j| j.v));
-        let mut i = 0;
-        y.map(|y| {
-            let r = atan2_rates(y, x[i], v[i]);
-            i += 1;
-            r
-        })
+        let (mut yv, mut xv) = ([0.0; N], [0.0; N]);
+        for i in 0..N {
+            yv[i] = y[i].v;
+            xv[i] = x[i].v;
+        }
+        let v = <f64 as Scalar>::atan2_n(yv, xv);
+        let mut r = [Jet::constant(0.0); N];
+        for i in 0..N {
+            r[i] = atan2_rates(y[i], x[i], v[i]);
+        }
+        r
     }
 
     /// From `y² = x`: `y' = x'/(2y)`, `y'' = (x'' − 2y'²)/(2y)`, with one division.
