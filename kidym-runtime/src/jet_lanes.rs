@@ -105,6 +105,12 @@ impl Mul for JetLanes {
     type Output = JetLanes;
     #[inline(always)]
     fn mul(self, b: JetLanes) -> JetLanes {
+        // `Jet`'s product fuses its derivative parts where FMA is enabled: lane by lane there
+        #[cfg(target_feature = "fma")]
+        {
+            JetLanes::from_jets(core::array::from_fn(|i| self.lane(i) * b.lane(i)))
+        }
+        #[cfg(not(target_feature = "fma"))]
         JetLanes {
             v: self.v * b.v,
             d1: self.d1 * b.v + self.v * b.d1,
