@@ -13,6 +13,7 @@
 
 use super::Mechanics;
 use super::spatial::{self, CM3, V3};
+use crate::geom;
 use crate::ids::{CoordinateId, NodeId};
 use crate::model::{ForceFrame, JointKind};
 use crate::sym::{ExprId, Func};
@@ -199,8 +200,10 @@ impl Mechanics<'_> {
             .collect();
         let composites = self.folded_composites(&folded);
         let shared = self.shared_products(&composites, &folded);
+        let vertical = self.on_vertical_root(&folded);
         let mut force: Vec<V3> = Vec::with_capacity(n);
         let mut moment: Vec<V3> = Vec::with_capacity(n);
+        let mut weight_moment: Vec<Option<V3>> = vec![None; n];
         for (k, mo) in NodeId::all(n).zip(&motions) {
             let (m, h, inertia) = composites[k.index()];
             let g = &mut self.g;
@@ -218,8 +221,13 @@ impl Mechanics<'_> {
             let ia = spatial::cmv(g, &inertia, mo.alpha);
             let gyro = spatial::gyroscopic(g, mo.omega, &inertia, &shared[k.index()]);
             let hxa = spatial::cross(g, hv, mo.acc);
-            let nn = spatial::vadd(g, ia, gyro);
-            let mut nn = spatial::vadd(g, nn, hxa);
+            let mut nn = spatial::vadd(g, ia, gyro);
+            if vertical[k.index()] {
+                // its origin's acceleration is the weight's alone, along the root's axis
+                weight_moment[k.index()] = Some(hxa);
+            } else {
+                nn = spatial::vadd(g, nn, hxa);
+            }
             for l in loads.iter().filter(|l| l.node == k) {
                 f = spatial::vsub(g, f, l.force);
                 let pxf = spatial::cross(g, l.point, l.force);
@@ -268,7 +276,14 @@ impl Mechanics<'_> {
                         JointKind::Revolute => moment[k],
                         JointKind::Prismatic => force[k],
                     };
-                    spatial::dot_const(&mut self.g, u, along)
+                    let d = spatial::dot_const(&mut self.g, u, along);
+                    match weight_moment[k.index()] {
+                        Some(hxa) => {
+                            let w = spatial::dot_const(&mut self.g, u, hxa);
+                            self.g.add(d, w)
+                        }
+                        None => d,
+                    }
                 }
             };
             let own = self.g.scale(s, d);
@@ -285,6 +300,32 @@ impl Mechanics<'_> {
             self.g.name(t, format!("rigid_{drive}"));
         }
         tau
+    }
+
+    /// The children of a vertical root whose own weight the pass keeps out of the moment
+    /// it hands to the root: a revolute root whose axis is exactly parallel to gravity,
+    /// a revolute child whose origin lies on that axis (a PUMA 560's shoulder). The child's
+    /// origin then accelerates with the weight's `−g` alone, so its moment `h × a` is
+    /// perpendicular to the root's axis and drops out of the root's drive (gravity has no
+    /// moment about a vertical axis); it enters the child's own drive only. The root's
+    /// moment is read only along its axis, so the other components never matter.
+    fn on_vertical_root(&self, folded: &[bool]) -> Vec<bool> {
+        let nodes = &self.tree.nodes;
+        let parallel = |a: [f64; 3], b: [f64; 3]| geom::cross(a, b) == [0.0; 3];
+        (NodeId::all(nodes.len()))
+            .map(|k| {
+                let node = &nodes[k];
+                let Some(p) = node.parent else { return false };
+                let root = &nodes[p];
+                let gravity = root.before.inverse_rotate(self.model.gravity);
+                root.parent.is_none()
+                    && !folded[k.index()]
+                    && root.kind == JointKind::Revolute
+                    && node.kind == JointKind::Revolute
+                    && parallel(gravity, root.axis)
+                    && parallel(node.before.p, root.axis)
+            })
+            .collect()
     }
 
     /// Per node, the composite the pass uses: its own, plus those of its folded children

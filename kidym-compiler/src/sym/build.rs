@@ -4,6 +4,7 @@
 //! floating point or cost nothing to trust: `x+0`, `x·0`, `x·1`, `x·(−1)`, `−(−x)`,
 //! `a+(−b) → a−b`, negation pulled out of products, constants gathered in chains of `+` and
 //! `·`, `sin`/`cos` of `x + c` expanded so that one `sin_cos(x)` serves every offset.
+//! `x² + y²` of a pair turned by an angle reads the pair's own squares (`rotated.rs`).
 //! The cancellations `x + (y − x) → y` and `(x + y) − x → y` are exact algebra that rounds
 //! differently (by an ulp of the larger operand at most): the composite inertias of the mass
 //! matrix would otherwise add and subtract the same terms.
@@ -72,6 +73,9 @@ impl Graph {
         if let (Some(c1), Some((c2, x))) = (self.const_value(a), self.const_plus(b)) {
             let c = self.cst(c1 + c2);
             return self.add(c, x);
+        }
+        if let Some(s) = self.rotated_squares(a, b) {
+            return s;
         }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))

@@ -4,6 +4,7 @@
 //!   equal nodes built once;
 //! - [`build`]: the constructors, which fold constants and apply the cheap identities as
 //!   nodes are made (so the DAG never holds `x·1` or `−(−x)`);
+//! - `rotated`: `x² + y²` of a turned pair as the pair's own squares (`sin² + cos² = 1`);
 //! - [`deriv`]: symbolic (directional) derivatives;
 //! - [`lower`]: a [`Program`] — the instruction list both back ends run — with one slot per
 //!   shared subexpression and `sin`/`cos` of one angle fused into one call;
@@ -15,6 +16,7 @@ pub mod count;
 pub mod deriv;
 pub mod graph;
 pub mod lower;
+mod rotated;
 pub mod run;
 
 pub use count::OpCount;
