@@ -42,7 +42,7 @@ fn operation_count_grows_linearly_with_the_bodies() {
     eprintln!("{table}");
     // The README's table ("Performance"): rigid_body_dynamics of the chains, exactly.
     let rigid: Vec<usize> = ops.iter().map(|&(rb, _)| rb).collect();
-    assert_eq!(rigid, [694, 1587, 3379, 6963], "{table}");
+    assert_eq!(rigid, [683, 1576, 3368, 6952], "{table}");
     insta::assert_snapshot!("serial_chains", table);
     for (what, pick) in [("rigid_body_dynamics", 0), ("inverse_dynamics", 1)] {
         let o: Vec<f64> = ops
@@ -121,10 +121,10 @@ fn puma560_counts_the_readme_quotes() {
     let rb = op("rigid_body_dynamics");
     assert_eq!(
         (rb.arithmetic(), rb.add, rb.mul, rb.trig),
-        (348, 153, 195, 4)
+        (337, 145, 192, 4)
     );
     let id = op("inverse_dynamics");
-    assert_eq!((id.arithmetic(), id.trig, id.other), (402, 4, 6));
+    assert_eq!((id.arithmetic(), id.trig, id.other), (391, 4, 6));
     // the flange's angle drops out of the mass matrix too (its body is axisymmetric)
     let mm = op("mass_matrix");
     assert_eq!((mm.arithmetic(), mm.trig), (189, 4));

@@ -3,7 +3,7 @@
 //! ([`super::coriolis`], [`super::forward`]).
 
 use super::Mechanics;
-use crate::sym::{ExprId, OpCount, VarId};
+use crate::sym::{ExprId, Node, OpCount, VarId};
 
 impl Mechanics<'_> {
     /// Builds `a` and `b`, each from the same graph, and keeps the one whose outputs take
@@ -33,13 +33,17 @@ impl Mechanics<'_> {
 
     /// The arithmetic operations (add, mul, div, neg) of the program computing `outputs`.
     pub fn arithmetic(&self, outputs: &[ExprId]) -> usize {
-        let mut inputs: Vec<VarId> = self.q_vars();
-        inputs.extend(self.qd_vars());
-        inputs.extend(self.qdd_vars());
-        inputs.push(self.t_var());
-        if !self.tau.is_empty() {
-            inputs.extend(self.vars(&self.tau));
-        }
+        // the mechanics' variables that are variables here: a pass run with rates or
+        // accelerations set to zero (the gravity vector, the bias forces) has constants
+        let ids = (self.q.iter().chain(&self.qd).chain(&self.qdd))
+            .chain([&self.t])
+            .chain(&self.tau);
+        let inputs: Vec<VarId> = ids
+            .filter_map(|&e| match self.g.node(e) {
+                Node::Var(v) => Some(v),
+                _ => None,
+            })
+            .collect();
         match self.g.lower("count", &inputs, outputs) {
             Ok(p) => OpCount::of(&p).arithmetic(),
             // every variable of the mechanics is an input

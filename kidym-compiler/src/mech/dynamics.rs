@@ -13,7 +13,6 @@
 
 use super::Mechanics;
 use super::spatial::{self, CM3, V3};
-use crate::geom;
 use crate::ids::{CoordinateId, NodeId};
 use crate::model::{ForceFrame, JointKind};
 use crate::sym::{ExprId, Func};
@@ -191,7 +190,28 @@ impl Mechanics<'_> {
     /// `θ̇` of `I α + ω × I ω` reduce to it); its drive is `C (u·α + θ̈)`, `α` the parent's.
     /// Its composite joins the parent's at compile time, so its own motion and wrench
     /// are never built.
+    ///
+    /// The children of a revolute root may hand their own moment to the drives as two
+    /// scalars ([`Mechanics::shoulder_drives`]); whether that is cheaper depends on their
+    /// inertias and what the vector form shares, so both passes are built and the one with
+    /// fewer operations kept.
     pub(crate) fn newton_euler(&mut self, loads: &[NodeLoad]) -> Vec<ExprId> {
+        let any = (self
+            .root_children(&vec![false; self.tree.nodes.len()])
+            .iter())
+        .any(|&b| b);
+        if !any {
+            return self.newton_euler_pass(loads, false);
+        }
+        self.cheaper(
+            |m| m.newton_euler_pass(loads, false),
+            |m| m.newton_euler_pass(loads, true),
+        )
+    }
+
+    /// One Newton–Euler pass; `scalar_shoulders`: the root children's own moments as the
+    /// two components the drives read.
+    fn newton_euler_pass(&mut self, loads: &[NodeLoad], scalar_shoulders: bool) -> Vec<ExprId> {
         let before = self.before_frame_nodes(loads);
         let motions = self.node_motions(&before);
         let n = self.tree.nodes.len();
@@ -201,6 +221,11 @@ impl Mechanics<'_> {
         let composites = self.folded_composites(&folded);
         let shared = self.shared_products(&composites, &folded);
         let vertical = self.on_vertical_root(&folded);
+        let shoulder = match scalar_shoulders {
+            true => self.root_children(&folded),
+            false => vec![false; n],
+        };
+        let mut axial: Vec<Option<(ExprId, ExprId)>> = vec![None; n];
         let mut force: Vec<V3> = Vec::with_capacity(n);
         let mut moment: Vec<V3> = Vec::with_capacity(n);
         let mut weight_moment: Vec<Option<V3>> = vec![None; n];
@@ -218,10 +243,14 @@ impl Mechanics<'_> {
             let u = spatial::u_matrix(g, mo.omega, mo.alpha);
             let uh = spatial::mv(g, &u, hv);
             let mut f = spatial::vadd(g, ma, uh);
-            let ia = spatial::cmv(g, &inertia, mo.alpha);
-            let gyro = spatial::gyroscopic(g, mo.omega, &inertia, &shared[k.index()]);
             let hxa = spatial::cross(g, hv, mo.acc);
-            let mut nn = spatial::vadd(g, ia, gyro);
+            let mut nn = if shoulder[k.index()] {
+                spatial::zero3(g)
+            } else {
+                let ia = spatial::cmv(g, &inertia, mo.alpha);
+                let gyro = spatial::gyroscopic(g, mo.omega, &inertia, &shared[k.index()]);
+                spatial::vadd(g, ia, gyro)
+            };
             if vertical[k.index()] {
                 // its origin's acceleration is the weight's alone, along the root's axis
                 weight_moment[k.index()] = Some(hxa);
@@ -236,6 +265,9 @@ impl Mechanics<'_> {
             }
             force.push(f);
             moment.push(nn);
+            if let (true, Some(p)) = (shoulder[k.index()], self.tree.nodes[k].parent) {
+                axial[k.index()] = Some(self.shoulder_drives(k, p, &inertia));
+            }
         }
         for k in NodeId::all(n).rev() {
             let Some(p) = self.tree.nodes[k].parent else {
@@ -276,14 +308,20 @@ impl Mechanics<'_> {
                         JointKind::Revolute => moment[k],
                         JointKind::Prismatic => force[k],
                     };
-                    let d = spatial::dot_const(&mut self.g, u, along);
-                    match weight_moment[k.index()] {
-                        Some(hxa) => {
-                            let w = spatial::dot_const(&mut self.g, u, hxa);
-                            self.g.add(d, w)
-                        }
-                        None => d,
+                    let mut d = spatial::dot_const(&mut self.g, u, along);
+                    if let Some(hxa) = weight_moment[k.index()] {
+                        let w = spatial::dot_const(&mut self.g, u, hxa);
+                        d = self.g.add(d, w);
                     }
+                    if let Some((_, own)) = axial[k.index()] {
+                        d = self.g.add(d, own);
+                    }
+                    for &ch in &self.tree.nodes[k].children {
+                        if let Some((to_root, _)) = axial[ch.index()] {
+                            d = self.g.add(d, to_root);
+                        }
+                    }
+                    d
                 }
             };
             let own = self.g.scale(s, d);
@@ -300,32 +338,6 @@ impl Mechanics<'_> {
             self.g.name(t, format!("rigid_{drive}"));
         }
         tau
-    }
-
-    /// The children of a vertical root whose own weight the pass keeps out of the moment
-    /// it hands to the root: a revolute root whose axis is exactly parallel to gravity,
-    /// a revolute child whose origin lies on that axis (a PUMA 560's shoulder). The child's
-    /// origin then accelerates with the weight's `−g` alone, so its moment `h × a` is
-    /// perpendicular to the root's axis and drops out of the root's drive (gravity has no
-    /// moment about a vertical axis); it enters the child's own drive only. The root's
-    /// moment is read only along its axis, so the other components never matter.
-    fn on_vertical_root(&self, folded: &[bool]) -> Vec<bool> {
-        let nodes = &self.tree.nodes;
-        let parallel = |a: [f64; 3], b: [f64; 3]| geom::cross(a, b) == [0.0; 3];
-        (NodeId::all(nodes.len()))
-            .map(|k| {
-                let node = &nodes[k];
-                let Some(p) = node.parent else { return false };
-                let root = &nodes[p];
-                let gravity = root.before.inverse_rotate(self.model.gravity);
-                root.parent.is_none()
-                    && !folded[k.index()]
-                    && root.kind == JointKind::Revolute
-                    && node.kind == JointKind::Revolute
-                    && parallel(gravity, root.axis)
-                    && parallel(node.before.p, root.axis)
-            })
-            .collect()
     }
 
     /// Per node, the composite the pass uses: its own, plus those of its folded children

@@ -6,7 +6,8 @@
 //! - [`kinematics`]: poses of every body frame and named point, body twists and
 //!   accelerations (by symbolic time derivatives of the poses);
 //! - [`dynamics`]: inverse dynamics by a symbolic recursive Newton–Euler pass over the
-//!   [`tree::JointTree`], plus springs, dampers, friction, rotors and given forces;
+//!   [`tree::JointTree`], plus springs, dampers, friction, rotors and given forces (next
+//!   to a revolute root, `shoulder.rs`: the moments the root reads along its axis only);
 //! - [`energy`]: kinetic and potential energy, dissipated and external power;
 //! - [`mass_matrix`]: the mass matrix by the composite-rigid-body algorithm, gravity and bias
 //!   vectors, the Coriolis matrix;
@@ -25,6 +26,7 @@ pub mod energy;
 pub mod forward;
 pub mod kinematics;
 pub mod mass_matrix;
+mod shoulder;
 pub mod spatial;
 pub mod spatial6;
 pub mod tree;
