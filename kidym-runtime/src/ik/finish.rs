@@ -138,14 +138,14 @@ pub fn finish_checked<S: Scalar>(
     }
     // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
     // culprit is looked for only when there is one.
-    let too_fast = solution.q.iter().fold(false, |any, x| {
-        let r = x.rates();
-        any | (r[0] > MAX_RATE[0]) | (r[1] > MAX_RATE[1])
-    });
+    let too_fast = solution
+        .q
+        .iter()
+        .fold(false, |any, x| any | beyond_max_rate(x.rates()));
     if too_fast {
         for i in 0..6 {
             let rates = solution.q[i].rates();
-            if rates[0] > MAX_RATE[0] || rates[1] > MAX_RATE[1] {
+            if beyond_max_rate(rates) {
                 let rate = rates[0].max(rates[1]);
                 // the boundary whose spread is smallest; unbounded rates are its doing only
                 // near it
@@ -169,6 +169,12 @@ pub fn finish_checked<S: Scalar>(
     // jet `ik_all` (callgrind).
     let f = |i: usize| fit(solution.q[i], ranges[i], hint[i]);
     Ok([f(0), f(1), f(2), f(3), f(4), f(5)])
+}
+
+/// Whether a joint's rate or acceleration exceeds [`MAX_RATE`] (without a branch).
+#[inline(always)]
+fn beyond_max_rate(r: [f64; 2]) -> bool {
+    (r[0] > MAX_RATE[0]) | (r[1] > MAX_RATE[1])
 }
 
 /// A pose farther than this from the base (m) is out of reach by its distance (where the
