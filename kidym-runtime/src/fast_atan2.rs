@@ -125,27 +125,74 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     kernel(y, x)
 }
 
-/// `atan2(y[i], x[i])` of `N` pairs, each the same bits as [`atan2`] of it: one branch-free
+/// `atan2(y[i], x[i])` of `N` pairs, each the same bits as [`atan2`] of it: the kernel in a
 /// loop the compiler vectorises, then `libm` for any pair out of the kernel's range.
-#[inline]
+///
+/// When `N` is not a multiple of [`BATCH`], the last pairs go through the kernel as a chunk
+/// padded with `(1, 1)`, as `sin_cos_n` does: one loop over all `N` vectorised well only for
+/// some `N`.
+#[inline(always)]
 pub fn atan2_n<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
+    if N.is_multiple_of(BATCH) {
+        whole(y, x)
+    } else {
+        padded(y, x)
+    }
+}
+
+/// [`atan2_n`] of a multiple of [`BATCH`] pairs: one loop over the arrays, inlined or not as
+/// the compiler sees fit.
+#[inline]
+fn whole<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
     let mut r = [0.0; N];
     for ((r, &y), &x) in r.iter_mut().zip(&y).zip(&x) {
         *r = kernel(y, x);
     }
+    out_of_range(&y, &x, &mut r);
+    r
+}
+
+/// [`atan2_n`] of other numbers of pairs: the whole chunks in one loop, the rest padded;
+/// always inlined.
+#[inline(always)]
+fn padded<const N: usize>(y: [f64; N], x: [f64; N]) -> [f64; N] {
+    let mut r = [0.0; N];
+    let full = N / BATCH * BATCH;
+    for ((r, &y), &x) in r[..full].iter_mut().zip(&y[..full]).zip(&x[..full]) {
+        *r = kernel(y, x);
+    }
+    // (1, 1) is in the kernel's range
+    let (mut ys, mut xs) = ([1.0; BATCH], [1.0; BATCH]);
+    ys[..N - full].copy_from_slice(&y[full..]);
+    xs[..N - full].copy_from_slice(&x[full..]);
+    let mut rest = [0.0; BATCH];
+    for ((r, &y), &x) in rest.iter_mut().zip(&ys).zip(&xs) {
+        *r = kernel(y, x);
+    }
+    r[full..].copy_from_slice(&rest[..N - full]);
+    out_of_range(&y, &x, &mut r);
+    r
+}
+
+/// `libm` for the pairs out of the kernel's range (none, in a solver's use: the branch stays
+/// predicted).
+#[inline(always)]
+fn out_of_range<const N: usize>(y: &[f64; N], x: &[f64; N], r: &mut [f64; N]) {
     // `|` rather than `||`: one pass, no early exit to get in the way of vectorising
     if y.iter()
-        .zip(&x)
+        .zip(x)
         .fold(false, |any, (&y, &x)| any | !in_range(y, x))
     {
-        for ((r, &y), &x) in r.iter_mut().zip(&y).zip(&x) {
+        for ((r, &y), &x) in r.iter_mut().zip(y).zip(x) {
             if !in_range(y, x) {
                 *r = libm::atan2(y, x);
             }
         }
     }
-    r
 }
+
+/// Pairs per chunk: two SSE2 registers, or one AVX register, of `f64`.
+const BATCH: usize = 4;
 
 #[cfg(test)]
 mod tests {
@@ -225,9 +272,24 @@ mod tests {
         assert_eq!(atan2(0.0, -2.0), core::f64::consts::PI);
         assert_eq!(atan2(-0.0, -2.0), -core::f64::consts::PI);
     }
-    #[test]
-    fn every_lane_of_atan2_n_is_atan2_bit_for_bit() {
-        let mut rng = Rng(0xA7A2_0000_0000_0001);
+    /// Every lane of `atan2_n` is `atan2` of its pair, bit for bit.
+    fn lane_by_lane<const N: usize>(y: [f64; N], x: [f64; N]) {
+        let lanes = atan2_n(y, x);
+        for i in 0..N {
+            let one = atan2(y[i], x[i]);
+            assert!(
+                lanes[i].to_bits() == one.to_bits() || (lanes[i].is_nan() && one.is_nan()),
+                "{N} pairs: atan2({}, {}): lane {} vs {}",
+                y[i],
+                x[i],
+                lanes[i],
+                one
+            );
+        }
+    }
+
+    /// `N` random pairs, one of them special in some rounds.
+    fn round<const N: usize>(rng: &mut Rng, round: usize) -> ([f64; N], [f64; N]) {
         let specials = [
             0.0,
             -0.0,
@@ -238,25 +300,30 @@ mod tests {
             1e308,
             -1e-310,
         ];
-        for round in 0..20_000 {
-            let mut y: [f64; 7] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
-            let mut x: [f64; 7] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
-            // some rounds carry a special case in one lane, which goes to libm alone
-            if round % 5 == 0 {
-                y[round % 7] = specials[round / 5 % 8];
-                x[(round + 3) % 7] = specials[round / 40 % 8];
-            }
-            let lanes = atan2_n(y, x);
-            for i in 0..7 {
-                let one = atan2(y[i], x[i]);
-                assert!(
-                    lanes[i].to_bits() == one.to_bits() || (lanes[i].is_nan() && one.is_nan()),
-                    "atan2({}, {}): lane {} vs {}",
-                    y[i],
-                    x[i],
-                    lanes[i],
-                    one
-                );
+        let mut y: [f64; N] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
+        let mut x: [f64; N] = core::array::from_fn(|_| (rng.unit() - 0.5) * 4.0);
+        // some rounds carry a special case in one lane, which goes to libm alone
+        if round.is_multiple_of(5) {
+            y[round % N] = specials[round / 5 % 8];
+            x[(round + 3) % N] = specials[round / 40 % 8];
+        }
+        (y, x)
+    }
+
+    #[test]
+    fn every_lane_of_atan2_n_is_atan2_bit_for_bit() {
+        let mut rng = Rng(0xA7A2_0000_0000_0001);
+        // multiples of the chunk width take one loop, other counts a padded chunk as well
+        for k in 0..20_000 {
+            let (y, x) = round::<7>(&mut rng, k);
+            lane_by_lane(y, x);
+            if k.is_multiple_of(4) {
+                let (y, x) = round::<1>(&mut rng, k);
+                lane_by_lane(y, x);
+                let (y, x) = round::<8>(&mut rng, k);
+                lane_by_lane(y, x);
+                let (y, x) = round::<20>(&mut rng, k);
+                lane_by_lane(y, x);
             }
         }
     }

@@ -105,25 +105,76 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     kernel(x)
 }
 
-/// The sines and cosines of `N` angles, each the same bits as [`sin_cos`] of it: one
-/// branch-free loop the compiler vectorises, then `libm` for any angle out of range.
-#[inline]
+/// The sines and cosines of `N` angles, each the same bits as [`sin_cos`] of it: the
+/// kernel in a loop the compiler vectorises, then `libm` for any angle out of range.
+///
+/// When `N` is not a multiple of [`BATCH`], the last angles go through the kernel as a
+/// chunk padded with zeros: one loop over all `N` vectorised well only for some `N` (the
+/// ninth angle of the PUMA 560's `forward_kinematics` was scalar code on
+/// `target-cpu=native`, all nine on SSE2).
+#[inline(always)]
 pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    if N.is_multiple_of(BATCH) {
+        whole(x)
+    } else {
+        padded(x)
+    }
+}
+
+/// [`sin_cos_n`] of a multiple of [`BATCH`] angles: one loop over the arrays, inlined or
+/// not as the compiler sees fit (out of line, the PUMA 560's `rigid_body_dynamics` and
+/// `mass_matrix` ran faster).
+#[inline]
+fn whole<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut s = [0.0; N];
     let mut c = [0.0; N];
     for ((s, c), &x) in s.iter_mut().zip(c.iter_mut()).zip(&x) {
         (*s, *c) = kernel(x);
     }
+    out_of_range(&x, &mut s, &mut c);
+    (s, c)
+}
+
+/// [`sin_cos_n`] of other numbers of angles: the whole chunks in one loop, the rest padded;
+/// always inlined (called out of line, the PUMA 560's `forward_kinematics` took 40 %
+/// longer).
+#[inline(always)]
+fn padded<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut s = [0.0; N];
+    let mut c = [0.0; N];
+    let full = N / BATCH * BATCH;
+    for ((s, c), &x) in s[..full].iter_mut().zip(&mut c[..full]).zip(&x[..full]) {
+        (*s, *c) = kernel(x);
+    }
+    let mut rest = [0.0; BATCH];
+    rest[..N - full].copy_from_slice(&x[full..]);
+    let mut rs = [0.0; BATCH];
+    let mut rc = [0.0; BATCH];
+    for ((s, c), &x) in rs.iter_mut().zip(rc.iter_mut()).zip(&rest) {
+        (*s, *c) = kernel(x);
+    }
+    s[full..].copy_from_slice(&rs[..N - full]);
+    c[full..].copy_from_slice(&rc[..N - full]);
+    out_of_range(&x, &mut s, &mut c);
+    (s, c)
+}
+
+/// `libm` for the angles out of the kernel's range (none, in a solver's use: the branch
+/// stays predicted).
+#[inline(always)]
+fn out_of_range<const N: usize>(x: &[f64; N], s: &mut [f64; N], c: &mut [f64; N]) {
     // `|` rather than `||`: one pass, no early exit to get in the way of vectorising
     if x.iter().fold(false, |any, &v| any | !in_range(v)) {
-        for ((s, c), &x) in s.iter_mut().zip(c.iter_mut()).zip(&x) {
+        for ((s, c), &x) in s.iter_mut().zip(c.iter_mut()).zip(x) {
             if !in_range(x) {
                 (*s, *c) = libm::sincos(x);
             }
         }
     }
-    (s, c)
 }
+
+/// Angles per chunk: two SSE2 registers, or one AVX register, of `f64`.
+const BATCH: usize = 4;
 
 #[cfg(test)]
 mod tests {
@@ -205,6 +256,19 @@ mod tests {
         assert_eq!((s, c), libm::sincos(1e300));
     }
 
+    /// Every lane of `sin_cos_n` is `sin_cos` of its angle, bit for bit.
+    fn lane_by_lane<const N: usize>(xs: [f64; N]) {
+        let (s, c) = sin_cos_n(xs);
+        for (i, &x) in xs.iter().enumerate() {
+            let (s1, c1) = sin_cos(x);
+            assert!(
+                (s[i].to_bits(), c[i].to_bits()) == (s1.to_bits(), c1.to_bits())
+                    || (x.is_nan() && s[i].is_nan() && c[i].is_nan()),
+                "{N} angles, lane {i}: {x}"
+            );
+        }
+    }
+
     #[test]
     fn batched_is_lane_by_lane_sin_cos_bit_for_bit() {
         let xs = [
@@ -217,12 +281,21 @@ mod tests {
             -0.0,
             7.0,
             core::f64::consts::FRAC_PI_2,
+            -1e-300,
+            f64::INFINITY,
+            -4.0,
         ];
-        let (s, c) = sin_cos_n(xs);
-        for (i, &x) in xs.iter().enumerate() {
-            let (s1, c1) = sin_cos(x);
-            assert_eq!(s[i].to_bits(), s1.to_bits(), "{x}");
-            assert_eq!(c[i].to_bits(), c1.to_bits(), "{x}");
+        // multiples of the chunk width take one loop, other counts a padded chunk as well
+        let at = |k: usize| xs[k % xs.len()];
+        for shift in 0..xs.len() {
+            let x = |i: usize| at(i + shift);
+            lane_by_lane::<1>(core::array::from_fn(x));
+            lane_by_lane::<3>(core::array::from_fn(x));
+            lane_by_lane::<4>(core::array::from_fn(x));
+            lane_by_lane::<6>(core::array::from_fn(x));
+            lane_by_lane::<8>(core::array::from_fn(x));
+            lane_by_lane::<9>(core::array::from_fn(x));
+            lane_by_lane::<12>(core::array::from_fn(x));
         }
     }
 }
