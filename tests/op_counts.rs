@@ -129,7 +129,7 @@ fn puma560_counts_the_readme_quotes() {
     let mm = op("mass_matrix");
     assert_eq!((mm.arithmetic(), mm.trig), (189, 4));
     let fk = op("forward_kinematics");
-    assert_eq!((fk.arithmetic(), fk.trig), (148, 9));
+    assert_eq!((fk.arithmetic(), fk.trig), (130, 9));
     let all = c.function("ik_all").unwrap();
     let o = all.op_count();
     assert_eq!(

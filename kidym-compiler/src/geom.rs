@@ -7,7 +7,7 @@
 //! [`crate::mech::spatial`]; the reference implementation uses nalgebra on purpose (an
 //! independent path).
 
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_4};
 
 /// A 3×3 matrix (rows).
 pub type Mat3 = [[f64; 3]; 3];
@@ -77,16 +77,25 @@ pub fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
     norm(sub(b, a))
 }
 
-/// Sine and cosine of a constant, exact at multiples of π/2, so that `rx(pi/2)` yields a
-/// rotation matrix with true zeros (which then fold away).
+/// Sine and cosine of a constant, exact at multiples of π/4: at multiples of π/2 so that
+/// `rx(pi/2)` yields a rotation matrix with true zeros (which then fold away), and at odd
+/// multiples of π/4 (the half angles of those rotations, in their quaternions) both
+/// `±√2/2` rounded once, as the angle written in the model means. (`f64` sine and cosine of
+/// the rounded angle differ in the last bit, so the quaternion's products could not be
+/// shared.)
 pub fn exact_sin_cos(c: f64) -> (f64, f64) {
-    let k = (c / FRAC_PI_2).round();
-    if (c - k * FRAC_PI_2).abs() <= 4.0 * f64::EPSILON * c.abs().max(1.0) {
-        match (k as i64).rem_euclid(4) {
+    let k = (c / FRAC_PI_4).round();
+    if (c - k * FRAC_PI_4).abs() <= 4.0 * f64::EPSILON * c.abs().max(1.0) {
+        let r = FRAC_1_SQRT_2;
+        match (k as i64).rem_euclid(8) {
             0 => (0.0, 1.0),
-            1 => (1.0, 0.0),
-            2 => (0.0, -1.0),
-            _ => (-1.0, 0.0),
+            1 => (r, r),
+            2 => (1.0, 0.0),
+            3 => (r, -r),
+            4 => (0.0, -1.0),
+            5 => (-r, -r),
+            6 => (-1.0, 0.0),
+            _ => (-r, r),
         }
     } else {
         (c.sin(), c.cos())
