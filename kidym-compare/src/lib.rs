@@ -203,7 +203,7 @@ pub struct Options {
     /// Two configurations tie when their criterion values differ by at most this, relative
     /// to the motion's scale for the criterion: the largest absolute energy of the
     /// configurations for the energy criteria, the largest peak for the peaks (see
-    /// [`select`](crate::select)). Default `1e-9`.
+    /// [`select`]). Default `1e-9`.
     pub tie_tolerance: f64,
     /// The largest work–energy balance residual, relative to a configuration's absolute
     /// energy, that it accepts as the quadrature's error; beyond it the configuration is

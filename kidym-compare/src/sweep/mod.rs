@@ -2,7 +2,7 @@
 //! world, the robot's base moved over a grid of placements, every configuration compared
 //! at every placement — the cells in parallel on all cores (rayon).
 //!
-//! Each cell is exactly [`compare`](crate::compare) of the motion seen from the base
+//! Each cell is exactly [`compare`] of the motion seen from the base
 //! ([`Placed`]), so a cell's results are those of a single comparison at that placement,
 //! bit for bit, whichever thread ran it. [`sweep`] hands every cell to a callback as soon
 //! as it is done (to write it, [`CellCsv`]; to show progress) and stops taking new cells

@@ -40,7 +40,7 @@ impl Function {
     }
 }
 
-/// What [`derive`] makes of a model.
+/// What [`derive()`] makes of a model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Derived {
     /// The functions, in the catalogue's order.

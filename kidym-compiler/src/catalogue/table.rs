@@ -3,7 +3,7 @@
 //! ([`crate::emit`]) and the interpreter ([`crate::eval`]) alike.
 //!
 //! This module is a leaf: it names shapes and argument groups, not how they are derived.
-//! [`super::derive`] pairs every [`Entry`] with its derivation (mechanics, IK, motions).
+//! [`super::derive()`] pairs every [`Entry`] with its derivation (mechanics, IK, motions).
 //! Adding a function is one entry here plus its derivation there; both back ends then
 //! emit and run it from the entry, without further edits.
 //!
@@ -156,7 +156,7 @@ pub struct Dims {
     pub hints: usize,
 }
 
-/// Which derivation an entry is made from (the key [`super::derive`] dispatches on).
+/// Which derivation an entry is made from (the key [`super::derive()`] dispatches on).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Kind {
     /// Inverse dynamics with every element.

@@ -127,7 +127,7 @@ fn call(f: Func) -> u8 {
 }
 
 /// Encodes `p`: every instruction in program order, on the registers of
-/// [`Registers::new`] after the inputs and lifted constants.
+/// `Registers::new` after the inputs and lifted constants.
 pub fn encode(p: &Program) -> Encoded {
     let regs = Registers::stored(p);
     let mut consts: Vec<f64> = Vec::new();

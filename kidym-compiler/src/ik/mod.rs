@@ -3,7 +3,7 @@
 //!
 //! - [`geometry`]: which arms the spherical-wrist solver fits, and their constants;
 //! - [`subproblems`]: the geometric subproblems, symbolically;
-//! - [`derive`]: the solution chain for one configuration (three root signs);
+//! - [`derive`](mod@derive): the solution chain for one configuration (three root signs);
 //! - [`configs`]: what the signs are called (shoulder, elbow, wrist);
 //! - [`points`]: the tool pose from three of its points; matrix → quaternion;
 //! - [`three_parallel`]: the second family (axes 2, 3, 4 parallel: the UR layout);

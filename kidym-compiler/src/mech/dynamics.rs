@@ -44,7 +44,7 @@ pub struct NodeLoad {
 impl Mechanics<'_> {
     /// The forward pass: velocities and accelerations of every node, in its frame, or for
     /// a node marked in `before` in the frame just before its joint (see
-    /// [`Mechanics::before_frame_nodes`]).
+    /// `Mechanics::before_frame_nodes`).
     pub fn node_motions(&mut self, before: &[bool]) -> Vec<NodeMotion> {
         let n = self.tree.nodes.len();
         let mut out: Vec<NodeMotion> = Vec::with_capacity(n);

@@ -3,7 +3,7 @@
 //! [`parse_model`] reads a model text into a [`Model`] — every name resolved, every
 //! parameter folded to a number, every joint found — or returns [`Diagnostics`] that quote
 //! the file. The typed model is plain data: the mechanics ([`crate::mech`]) derive symbolic
-//! expressions from it, the reference implementation ([`crate::reference`]) computes on it
+//! expressions from it, the reference implementation (`reference`) computes on it
 //! numerically.
 //!
 //! The format is documented key by key in `docs/model-format.md`.

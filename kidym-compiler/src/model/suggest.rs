@@ -75,7 +75,7 @@ pub fn did_you_mean<'a>(
     }
 }
 
-/// `name` as quoted in a message: cut after [`MAX_SHOWN`] characters.
+/// `name` as quoted in a message: cut after `MAX_SHOWN` = 48 characters.
 pub fn shown(name: &str) -> Cow<'_, str> {
     match name.char_indices().nth(MAX_SHOWN) {
         None => Cow::Borrowed(name),

@@ -154,7 +154,7 @@ pub fn write(
     map(urdf, tree, source_name, opts, problems).map(|m| m.text)
 }
 
-/// Like [`write`], with the names.
+/// Like [`write()`], with the names.
 pub fn map(
     urdf: &Urdf,
     tree: &Tree,

@@ -43,7 +43,7 @@ pub enum IkError {
         /// The sine of the angle at the first point.
         sine: f64,
     },
-    /// The joint rates (or accelerations) exceed [`MAX_RATE`] away from any singular
+    /// The joint rates (or accelerations) exceed [`MAX_RATE`](crate::ik::MAX_RATE) away from any singular
     /// boundary: the tool motion asks more of the arm than any manipulator does.
     TooFast {
         /// The largest rate magnitude found (rad/s or rad/s²).

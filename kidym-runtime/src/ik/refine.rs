@@ -31,11 +31,11 @@ pub struct Refinement {
 /// solution), until the pose error is below `1e-13` (m + rad): `fk` gives the tool pose,
 /// `jacobian` its geometric Jacobian (rows: linear then angular velocity, absolute frame).
 /// On jets, two more steps carry the derivatives to convergence too. Each step is at most
-/// [`MAX_STEP`] rad in every joint (a damped Newton step: a longer one is scaled down). A
+/// `MAX_STEP` = 0.25 rad in every joint (a damped Newton step: a longer one is scaled down). A
 /// joint counts as moved by its angle wrapped into (−π, π] (a whole turn is the same
 /// posture): more than [`SAME_CONFIGURATION`] in joints 1, 2, 3 or 5 is
 /// [`IkError::LeftConfiguration`]. The result is
-/// wrapped into `ranges` nearest `hint` as [`finish`] does (next to the wrist singularity
+/// wrapped into `ranges` nearest `hint` as [`finish`](crate::ik::finish) does (next to the wrist singularity
 /// Newton may turn joints 4 and 6 by whole turns); a result whose value or rates are not
 /// finite is [`IkError::NoConvergence`].
 pub fn refine<S: Scalar>(

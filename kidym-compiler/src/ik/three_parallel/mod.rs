@@ -3,7 +3,7 @@
 //!
 //! - [`geometry`]: which arms it fits (every failing condition, and by how much), their
 //!   constants;
-//! - [`derive`]: one configuration's solution chain (three root signs), the free angles;
+//! - [`derive`](mod@derive): one configuration's solution chain (three root signs), the free angles;
 //! - [`configs`]: what shoulder left/right, elbow up/down, wrist flip mean.
 //!
 //! The programs have the interface of the spherical-wrist solver's (a pose and the hint in,
