@@ -123,6 +123,14 @@ fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [Jet; DOF] {
     })
 }
 
+/// A peak raised to `x`: `peak.max(x)` for a peak that is never NaN (it starts at 0 and
+/// takes only absolute values, so also never −0), in one `maxsd` — `f64::max` also covers a
+/// NaN `peak`, four instructions more, and this runs 12 times per path and sample.
+#[inline(always)]
+fn raised(peak: f64, x: f64) -> f64 {
+    if x > peak { x } else { peak }
+}
+
 /// The largest joint distance between `q` and `prev`.
 #[inline]
 fn distance(q: &[Jet; DOF], prev: &[f64; DOF]) -> f64 {
@@ -491,8 +499,8 @@ impl Track {
             s.work[i] += f * p[i];
             drawn += p[i].max(0.0);
             absolute += p[i].abs();
-            s.peak_drive[i] = s.peak_drive[i].max(m[i].abs());
-            s.peak_rate[i] = s.peak_rate[i].max(qd[i].abs());
+            s.peak_drive[i] = raised(s.peak_drive[i], m[i].abs());
+            s.peak_rate[i] = raised(s.peak_rate[i], qd[i].abs());
         }
         if let Some(motors) = &cx.motors {
             for i in 0..DOF {
