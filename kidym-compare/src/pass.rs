@@ -182,6 +182,8 @@ fn follow<M: ArmModel, P: ToolMotion>(
         residual: f64::INFINITY,
     };
     let mut out: Vec<Solution> = vec![Err(placeholder); count];
+    // a path's joints at this sample (Track::choose writes them here)
+    let mut q = [Jet::constant(0.0); DOF];
     let every = (n / 100).max(1);
     // per sample, the paths that passed the checks before the dynamics: branch, and the
     // dynamics' inputs (the joints' values, rates and accelerations) and outputs
@@ -237,12 +239,10 @@ fn follow<M: ArmModel, P: ToolMotion>(
         let mut due = 0;
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
             let twin = cx.twins[tr.branch];
-            let chosen = tr.choose(cx, k, &out);
+            let mut chosen = tr.choose(cx, k, &out, &mut q);
             let rebuild_at = match &chosen {
-                Ok((q, _))
-                    if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) =>
-                {
-                    Some((*q, q[4].d1, false))
+                Ok(_) if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) => {
+                    Some((q, q[4].d1, false))
                 }
                 Err(Reason::Ik(IkError::Singular {
                     boundary: Boundary::Wrist,
@@ -265,33 +265,34 @@ fn follow<M: ArmModel, P: ToolMotion>(
                 }
                 _ => None,
             };
-            let chosen = match rebuild_at {
-                Some((at, rate, shoulder)) => {
-                    let s = sides.get_or_insert_with(|| match shoulder {
-                        false => Sides::evaluate(model, motion, t, rate, &hints),
-                        true => Sides::evaluate_shoulder(model, motion, t, rate, &hints),
-                    });
-                    let previous = (k > 0).then_some(&tr.prev);
-                    match s.rebuild(tr.branch, &cx.twins, previous, &at, shoulder) {
-                        Some(rebuilt) => Ok(rebuilt),
-                        None => chosen,
-                    }
+            if let Some((at, rate, shoulder)) = rebuild_at {
+                let s = sides.get_or_insert_with(|| match shoulder {
+                    false => Sides::evaluate(model, motion, t, rate, &hints),
+                    true => Sides::evaluate_shoulder(model, motion, t, rate, &hints),
+                });
+                let previous = (k > 0).then_some(&tr.prev);
+                if let Some((rebuilt, b)) = s.rebuild(tr.branch, &cx.twins, previous, &at, shoulder)
+                {
+                    q = rebuilt;
+                    chosen = Ok(b);
                 }
-                None => chosen,
+            }
+            let b = match chosen {
+                Ok(b) => b,
+                Err(reason) => {
+                    tr.fail(t, reason);
+                    continue;
+                }
             };
-            // the joints checked where they lie (a moved result is ~200 bytes)
-            let checked = match &chosen {
-                Ok((q, _)) => tr.check(model, cx, k, q),
-                Err(_) => Ok(()),
-            };
-            match (chosen, checked) {
-                (Ok((q, b)), Ok(())) => {
-                    let j = due;
+            // the joints split into the dynamics' inputs where they lie, and checked there
+            let j = due;
+            (qv[j], qd[j], qdd[j]) = split(&q);
+            match tr.check(model, cx, k, &q, (&qv[j], &qd[j], &qdd[j])) {
+                Ok(()) => {
                     branches[j] = b;
-                    (qv[j], qd[j], qdd[j]) = split(&q);
                     due += 1;
                 }
-                (Err(reason), _) | (_, Err(reason)) => tr.fail(t, reason),
+                Err(reason) => tr.fail(t, reason),
             }
         }
         // the dynamics of every path that passed the checks, at once (on SIMD lanes in

@@ -79,6 +79,9 @@ pub(super) fn split(q: &[Jet; DOF]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
     (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2))
 }
 
+/// A sample's joint values, rates and accelerations, as [`split`] gives them.
+pub(super) type Split<'a> = (&'a [f64; DOF], &'a [f64; DOF], &'a [f64; DOF]);
+
 /// Running Simpson sums (in units of `h/3`) and peaks.
 #[derive(Default)]
 pub(super) struct Sums {
@@ -206,23 +209,27 @@ impl Track {
         }
     }
 
-    /// The joint vector of this sample: its branch's solution or its twin's, whichever is
-    /// nearer the previous sample (unwrapped toward it), and the branch it came from —
-    /// or, where that turns joint 1 by more than a quarter turn, the shoulder twin's
-    /// ([`Track::shoulder_twin`]).
+    /// The joint vector of this sample, written to `q`: its branch's solution or its
+    /// twin's, whichever is nearer the previous sample (unwrapped toward it), and the branch
+    /// it came from — or, where that turns joint 1 by more than a quarter turn, the shoulder
+    /// twin's ([`Track::shoulder_twin`]). `q` is left as it was on an error. (Written in
+    /// place: a returned joint vector with its `Reason` is ~200 bytes, moved twice.)
     pub(super) fn choose(
         &self,
         cx: &Context,
         k: usize,
         out: &[Solution],
-    ) -> Result<([Jet; DOF], usize), Reason> {
-        let chosen = self.choose_wrist(cx, k, out);
-        match &chosen {
-            Ok((q, _)) if k > 0 && (q[0].v - self.prev[0]).abs() > SHOULDER_TURN => {
-                self.shoulder_twin(cx, out).map_or(chosen, Ok)
-            }
-            _ => chosen,
+        q: &mut [Jet; DOF],
+    ) -> Result<usize, Reason> {
+        let b = self.choose_wrist(cx, k, out, q)?;
+        if k > 0
+            && (q[0].v - self.prev[0]).abs() > SHOULDER_TURN
+            && let Some((s, tb)) = self.shoulder_twin(cx, out)
+        {
+            *q = s;
+            return Ok(tb);
         }
+        Ok(b)
     }
 
     /// Where the wrist point crossed axis 1 of an arm without shoulder offset since the
@@ -261,11 +268,14 @@ impl Track {
         cx: &Context,
         k: usize,
         out: &[Solution],
-    ) -> Result<([Jet; DOF], usize), Reason> {
+        q: &mut [Jet; DOF],
+    ) -> Result<usize, Reason> {
         // by reference: a solution is 152 bytes, and this runs for every path at every sample
         let own = &out[self.branch];
         if k == 0 {
-            return own.map(|q| (q, self.branch)).map_err(Reason::Ik);
+            let s = own.as_ref().map_err(|e| Reason::Ik(*e))?;
+            *q = *s;
+            return Ok(self.branch);
         }
         let near = |s: &Solution| s.as_ref().ok().map(|s| toward(s, &self.prev));
         let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
@@ -279,27 +289,33 @@ impl Track {
                     // continues its own (the values of the free wrist angles are this
                     // branch's, kept by its hint).
                     let r = self.prev_rate[4];
+                    *q = a;
                     if (b[4].d1 - a[4].d1).abs() > 1e-9 && (b[4].d1 - r).abs() < (a[4].d1 - r).abs()
                     {
-                        let mut q = a;
                         q[4] = Jet::new(a[4].v, b[4].d1, b[4].d2);
-                        return Ok((q, tb));
+                        return Ok(tb);
                     }
-                    return Ok((a, self.branch));
+                    return Ok(self.branch);
                 }
                 if db < da {
-                    Ok((b, tb))
+                    *q = b;
+                    Ok(tb)
                 } else {
-                    Ok((a, self.branch))
+                    *q = a;
+                    Ok(self.branch)
                 }
             }
-            (Some(a), _, _) => Ok((a, self.branch)),
+            (Some(a), _, _) => {
+                *q = a;
+                Ok(self.branch)
+            }
             // the own branch fails: the twin only if the path continues into it
             (None, Some((b, tb)), Err(e)) => {
                 if self.unexplained(cx, &b).1 > JUMP_TOLERANCE {
                     Err(Reason::Ik(*e))
                 } else {
-                    Ok((b, tb))
+                    *q = b;
+                    Ok(tb)
                 }
             }
             (None, _, Err(e)) => Err(Reason::Ik(*e)),
@@ -343,39 +359,46 @@ impl Track {
         worst
     }
 
-    /// Whether sample `k`'s joints `q` pass every check of [`Track::check`]: all of them at
-    /// once, without a branch per coordinate (`false` may also mean a limit is NaN, which
-    /// `check` itself then judges).
+    /// Whether sample `k`'s joints, as values, rates and accelerations ([`split`]), pass
+    /// every check of [`Track::check`]: all of them at once, without a branch per
+    /// coordinate (`false` may also mean a limit is NaN, which `check` itself then judges).
+    /// On the split arrays, two coordinates go in one SSE2 instruction.
     #[inline]
-    fn passes(&self, cx: &Context, k: usize, q: &[Jet; DOF]) -> bool {
+    fn passes(&self, cx: &Context, k: usize, (qv, qd, qdd): Split) -> bool {
         let l = &cx.limits;
-        // stays 0 unless some number is infinite or NaN
-        let mut non_finite = 0.0;
         let mut ok = true;
-        for (i, x) in q.iter().enumerate() {
-            non_finite += x.v * 0.0 + x.d1 * 0.0 + x.d2 * 0.0;
-            ok &= (l.lo[i] <= x.v) & (x.v <= l.hi[i]) & (x.d1.abs() <= l.rate[i]);
-            if k > 0 {
-                let jump = (x.v - self.prev[i] - 0.5 * cx.h * (x.d1 + self.prev_rate[i])).abs();
-                let a = self.prev_acc[i];
-                let kink = (x.d1 - self.prev_rate[i] - 0.5 * cx.h * (x.d2 + a)).abs();
-                let explained = cx.h * x.d2.abs().max(a.abs());
+        for i in 0..DOF {
+            let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
+            // 0 unless some number is infinite or NaN
+            ok &= v * 0.0 + d1 * 0.0 + d2 * 0.0 == 0.0;
+            ok &= (l.lo[i] <= v) & (v <= l.hi[i]) & (d1.abs() <= l.rate[i]);
+        }
+        if k > 0 {
+            let h = cx.h;
+            for i in 0..DOF {
+                let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
+                let (p, r, a) = (self.prev[i], self.prev_rate[i], self.prev_acc[i]);
+                let jump = (v - p - 0.5 * h * (d1 + r)).abs();
+                let kink = (d1 - r - 0.5 * h * (d2 + a)).abs();
+                // the previous acceleration passed these checks: never NaN
+                let explained = h * raised(a.abs(), d2.abs());
                 ok &= (jump <= JUMP_TOLERANCE) & !((kink > explained) & (kink > KINK_TOLERANCE));
             }
         }
-        ok & (non_finite == 0.0)
+        ok
     }
 
-    /// The checks of sample `k`'s joints `q` before the dynamics: finite, no jump, no kink,
-    /// in range and within the rate limits.
+    /// The checks of sample `k`'s joints `q` (`split` are their parts, [`split`]) before
+    /// the dynamics: finite, no jump, no kink, in range and within the rate limits.
     pub(super) fn check<M: ArmModel>(
         &self,
         model: &M,
         cx: &Context,
         k: usize,
         q: &[Jet; DOF],
+        split: Split,
     ) -> Result<(), Reason> {
-        if self.passes(cx, k, q) {
+        if self.passes(cx, k, split) {
             return Ok(());
         }
         self.check_each(model, cx, k, q)
@@ -446,7 +469,7 @@ impl Track {
         cx: &Context,
         k: usize,
         t: f64,
-        (qv, qd, qdd): (&[f64; DOF], &[f64; DOF], &[f64; DOF]),
+        (qv, qd, qdd): Split,
         branch: usize,
         m: &[f64; DOF],
     ) -> Result<(), Reason> {

@@ -126,7 +126,8 @@ fn the_fast_path_passes_exactly_the_samples_the_detailed_checks_pass() {
             Jet::new(v, d1, d2)
         });
         let k = case % 3;
-        let fast = tr.passes(&cx, k, &q);
+        let parts = split(&q);
+        let fast = tr.passes(&cx, k, (&parts.0, &parts.1, &parts.2));
         let detailed = tr.check_each(&Names, &cx, k, &q);
         assert_eq!(fast, detailed.is_ok(), "{q:?} at k = {k}: {detailed:?}");
         match detailed {
