@@ -116,14 +116,25 @@ pub(super) struct Track {
     pub(super) turns_tried: bool,
 }
 
-/// `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`] of one
-/// candidate, without its search.
+/// The values of `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`]
+/// of one candidate, without its search (`v + (u − v)` for the unwrapped `u`, the bits of
+/// `Jet::shifted` by `u − v`). Values only: the derivatives stay where they are, and only
+/// the chosen one of two candidates is assembled ([`place`]). Not inlined: on its own it
+/// compiles to pairs (SSE2), inlined into `Track::choose` to one value at a time.
+#[inline(never)]
+fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
+    // gathered first, so that the arithmetic runs on pairs
+    let v: [f64; DOF] = core::array::from_fn(|i| q[i].v);
+    core::array::from_fn(|i| v[i] + (ik::unwrap_near(v[i], prev[i]) - v[i]))
+}
+
+/// `q` set to `s` with the values `v` ([`toward`]), in place (a returned array would be
+/// copied by `memcpy`).
 #[inline]
-fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [Jet; DOF] {
-    core::array::from_fn(|i| {
-        let v = q[i].v;
-        q[i].shifted(ik::unwrap_near(v, prev[i]) - v)
-    })
+fn place(q: &mut [Jet; DOF], s: &[Jet; DOF], v: &[f64; DOF]) {
+    for i in 0..DOF {
+        q[i] = Jet::new(v[i], s[i].d1, s[i].d2);
+    }
 }
 
 /// A peak raised to `x`: `peak.max(x)` for a peak that is never NaN (it starts at 0 and
@@ -134,12 +145,11 @@ fn raised(peak: f64, x: f64) -> f64 {
     if x > peak { x } else { peak }
 }
 
-/// The largest joint distance between `q` and `prev`.
+/// The largest joint distance between the values `v` and `prev` (`f64::max`'s result: the
+/// running maximum starts at 0 and is never NaN).
 #[inline]
-fn distance(q: &[Jet; DOF], prev: &[f64; DOF]) -> f64 {
-    (0..DOF)
-        .map(|i| (q[i].v - prev[i]).abs())
-        .fold(0.0, f64::max)
+fn distance(v: &[f64; DOF], prev: &[f64; DOF]) -> f64 {
+    (0..DOF).fold(0.0, |d, i| raised(d, (v[i] - prev[i]).abs()))
 }
 
 impl Track {
@@ -212,7 +222,7 @@ impl Track {
     /// The joint vector of this sample, written to `q`: its branch's solution or its
     /// twin's, whichever is nearer the previous sample (unwrapped toward it), and the branch
     /// it came from — or, where that turns joint 1 by more than a quarter turn, the shoulder
-    /// twin's ([`Track::shoulder_twin`]). `q` is left as it was on an error. (Written in
+    /// twin's ([`Track::shoulder_twin`]); `q` means nothing after an error. (Written in
     /// place: a returned joint vector with its `Reason` is ~200 bytes, moved twice.)
     pub(super) fn choose(
         &self,
@@ -277,44 +287,47 @@ impl Track {
             *q = *s;
             return Ok(self.branch);
         }
-        let near = |s: &Solution| s.as_ref().ok().map(|s| toward(s, &self.prev));
-        let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
-        match (near(own), twin, own) {
-            (Some(a), Some((b, tb)), _) => {
-                let (da, db) = (distance(&a, &self.prev), distance(&b, &self.prev));
-                if (a[4].v - b[4].v).abs() < 1e-9 {
+        let prev = &self.prev;
+        fn near<'a>(s: &'a Solution, prev: &[f64; DOF]) -> Option<(&'a [Jet; DOF], [f64; DOF])> {
+            s.as_ref().ok().map(|s| (s, toward(s, prev)))
+        }
+        let twin = cx.twins[self.branch].and_then(|b| near(&out[b], prev).map(|s| (s, b)));
+        match (near(own, prev), twin, own) {
+            (Some((sa, a)), Some(((sb, b), tb)), _) => {
+                let (da, db) = (distance(&a, prev), distance(&b, prev));
+                if (a[4] - b[4]).abs() < 1e-9 {
                     // Exactly on the wrist singularity both branches have the middle wrist
                     // angle of the alignment; its rate there is one-sided, +ψ̇ in one branch
                     // and −ψ̇ in the other. The path goes on in the branch whose rate
                     // continues its own (the values of the free wrist angles are this
                     // branch's, kept by its hint).
                     let r = self.prev_rate[4];
-                    *q = a;
-                    if (b[4].d1 - a[4].d1).abs() > 1e-9 && (b[4].d1 - r).abs() < (a[4].d1 - r).abs()
-                    {
-                        q[4] = Jet::new(a[4].v, b[4].d1, b[4].d2);
+                    place(q, sa, &a);
+                    let (a4, b4) = (&sa[4], &sb[4]);
+                    if (b4.d1 - a4.d1).abs() > 1e-9 && (b4.d1 - r).abs() < (a4.d1 - r).abs() {
+                        q[4] = Jet::new(a[4], b4.d1, b4.d2);
                         return Ok(tb);
                     }
                     return Ok(self.branch);
                 }
                 if db < da {
-                    *q = b;
+                    place(q, sb, &b);
                     Ok(tb)
                 } else {
-                    *q = a;
+                    place(q, sa, &a);
                     Ok(self.branch)
                 }
             }
-            (Some(a), _, _) => {
-                *q = a;
+            (Some((sa, a)), _, _) => {
+                place(q, sa, &a);
                 Ok(self.branch)
             }
             // the own branch fails: the twin only if the path continues into it
-            (None, Some((b, tb)), Err(e)) => {
-                if self.unexplained(cx, &b).1 > JUMP_TOLERANCE {
+            (None, Some(((sb, b), tb)), Err(e)) => {
+                place(q, sb, &b);
+                if self.unexplained(cx, q).1 > JUMP_TOLERANCE {
                     Err(Reason::Ik(*e))
                 } else {
-                    *q = b;
                     Ok(tb)
                 }
             }
