@@ -40,6 +40,9 @@ pub(crate) struct Roughness {
 
 impl Roughness {
     /// Sample `k`'s powers `p` (the samples come in order).
+    // inlined into `Track::step` (generic, so compiled in the model's crate): its values
+    // stay in registers
+    #[inline(always)]
     pub(crate) fn observe(&mut self, k: usize, p: &[f64; DOF]) {
         let s = self.seen;
         if s >= 2 {
