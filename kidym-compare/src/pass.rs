@@ -1,7 +1,7 @@
 //! The one pass over time that follows every configuration side by side.
 
 use crate::singular::{self, Sides};
-use crate::track::{Context, DOF, Limits, Solution, Track, split};
+use crate::track::{Context, DOF, Limits, Solution, Track, joined, split_into};
 use crate::{Comparison, Configuration, Criterion, Options, Reason, select};
 use kidym_runtime::ik::{Boundary, IkError};
 use kidym_runtime::motion::ToolMotion;
@@ -182,8 +182,6 @@ fn follow<M: ArmModel, P: ToolMotion>(
         residual: f64::INFINITY,
     };
     let mut out: Vec<Solution> = vec![Err(placeholder); count];
-    // a path's joints at this sample (Track::choose writes them here)
-    let mut q = [Jet::constant(0.0); DOF];
     let every = (n / 100).max(1);
     // per sample, the paths that passed the checks before the dynamics: branch, and the
     // dynamics' inputs (the joints' values, rates and accelerations) and outputs
@@ -239,10 +237,13 @@ fn follow<M: ArmModel, P: ToolMotion>(
         let mut due = 0;
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
             let twin = cx.twins[tr.branch];
+            // the joints are written where the dynamics reads them, and checked there
+            let j = due;
+            let mut q = (&mut qv[j], &mut qd[j], &mut qdd[j]);
             let mut chosen = tr.choose(cx, k, &out, &mut q);
             let rebuild_at = match &chosen {
                 Ok(_) if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) => {
-                    Some((q, q[4].d1, false))
+                    Some((joined((q.0, q.1, q.2)), q.1[4], false))
                 }
                 Err(Reason::Ik(IkError::Singular {
                     boundary: Boundary::Wrist,
@@ -273,7 +274,7 @@ fn follow<M: ArmModel, P: ToolMotion>(
                 let previous = (k > 0).then_some(&tr.prev);
                 if let Some((rebuilt, b)) = s.rebuild(tr.branch, &cx.twins, previous, &at, shoulder)
                 {
-                    q = rebuilt;
+                    split_into(&mut q, &rebuilt);
                     chosen = Ok(b);
                 }
             }
@@ -284,10 +285,7 @@ fn follow<M: ArmModel, P: ToolMotion>(
                     continue;
                 }
             };
-            // the joints split into the dynamics' inputs where they lie, and checked there
-            let j = due;
-            (qv[j], qd[j], qdd[j]) = split(&q);
-            match tr.check(model, cx, k, &q, (&qv[j], &qd[j], &qdd[j])) {
+            match tr.check(model, cx, k, (q.0, q.1, q.2)) {
                 Ok(()) => {
                     branches[j] = b;
                     due += 1;

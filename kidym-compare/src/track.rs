@@ -5,7 +5,7 @@ use crate::resolution::{self, Roughness};
 use crate::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
 use kidym_runtime::ik::{self, Boundary, IkError};
 use kidym_runtime::quadrature::{sample_time, simpson_factor};
-use kidym_runtime::{ArmModel, Jet, Motor, Scalar};
+use kidym_runtime::{ArmModel, Jet, Motor};
 
 /// The largest step (rad) of a joint between two samples that its rates leave unexplained,
 /// `|q_k − q_{k−1} − h (q̇_k + q̇_{k−1}) / 2|` (the trapezoid rule's error, `O(h³)` on a
@@ -74,13 +74,24 @@ impl Limits {
 }
 
 /// A sample's joint values, rates and accelerations: the parts of its jets.
+pub(super) type Split<'a> = (&'a [f64; DOF], &'a [f64; DOF], &'a [f64; DOF]);
+
+/// Where a sample's joint values, rates and accelerations are written: the dynamics'
+/// inputs, so that the chosen joints are written once, where they are used.
+pub(super) type SplitMut<'a> = (&'a mut [f64; DOF], &'a mut [f64; DOF], &'a mut [f64; DOF]);
+
+/// `s` split into `q`: its values, rates and accelerations.
 #[inline(always)]
-pub(super) fn split(q: &[Jet; DOF]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
-    (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2))
+pub(super) fn split_into(q: &mut SplitMut, s: &[Jet; DOF]) {
+    for (i, x) in s.iter().enumerate() {
+        (q.0[i], q.1[i], q.2[i]) = (x.v, x.d1, x.d2);
+    }
 }
 
-/// A sample's joint values, rates and accelerations, as [`split`] gives them.
-pub(super) type Split<'a> = (&'a [f64; DOF], &'a [f64; DOF], &'a [f64; DOF]);
+/// The jets of a sample's split parts (for the rare paths that need them whole).
+pub(super) fn joined((qv, qd, qdd): Split) -> [Jet; DOF] {
+    core::array::from_fn(|i| Jet::new(qv[i], qd[i], qdd[i]))
+}
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
 #[derive(Default)]
@@ -128,12 +139,12 @@ fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
     core::array::from_fn(|i| v[i] + (ik::unwrap_near(v[i], prev[i]) - v[i]))
 }
 
-/// `q` set to `s` with the values `v` ([`toward`]), in place (a returned array would be
-/// copied by `memcpy`).
+/// `q` set to `s` with the values `v` ([`toward`]).
 #[inline]
-fn place(q: &mut [Jet; DOF], s: &[Jet; DOF], v: &[f64; DOF]) {
-    for i in 0..DOF {
-        q[i] = Jet::new(v[i], s[i].d1, s[i].d2);
+fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
+    *q.0 = *v;
+    for (i, x) in s.iter().enumerate() {
+        (q.1[i], q.2[i]) = (x.d1, x.d2);
     }
 }
 
@@ -219,24 +230,25 @@ impl Track {
         }
     }
 
-    /// The joint vector of this sample, written to `q`: its branch's solution or its
-    /// twin's, whichever is nearer the previous sample (unwrapped toward it), and the branch
-    /// it came from — or, where that turns joint 1 by more than a quarter turn, the shoulder
-    /// twin's ([`Track::shoulder_twin`]); `q` means nothing after an error. (Written in
-    /// place: a returned joint vector with its `Reason` is ~200 bytes, moved twice.)
+    /// The joint vector of this sample, written to `q` (values, rates, accelerations): its
+    /// branch's solution or its twin's, whichever is nearer the previous sample (unwrapped
+    /// toward it), and the branch it came from — or, where that turns joint 1 by more than
+    /// a quarter turn, the shoulder twin's ([`Track::shoulder_twin`]); `q` means nothing
+    /// after an error. (Written in place: a returned joint vector with its `Reason` is
+    /// ~200 bytes, moved twice, and then split.)
     pub(super) fn choose(
         &self,
         cx: &Context,
         k: usize,
         out: &[Solution],
-        q: &mut [Jet; DOF],
+        q: &mut SplitMut,
     ) -> Result<usize, Reason> {
         let b = self.choose_wrist(cx, k, out, q)?;
         if k > 0
-            && (q[0].v - self.prev[0]).abs() > SHOULDER_TURN
+            && (q.0[0] - self.prev[0]).abs() > SHOULDER_TURN
             && let Some((s, tb)) = self.shoulder_twin(cx, out)
         {
-            *q = s;
+            split_into(q, &s);
             return Ok(tb);
         }
         Ok(b)
@@ -278,13 +290,13 @@ impl Track {
         cx: &Context,
         k: usize,
         out: &[Solution],
-        q: &mut [Jet; DOF],
+        q: &mut SplitMut,
     ) -> Result<usize, Reason> {
         // by reference: a solution is 152 bytes, and this runs for every path at every sample
         let own = &out[self.branch];
         if k == 0 {
             let s = own.as_ref().map_err(|e| Reason::Ik(*e))?;
-            *q = *s;
+            split_into(q, s);
             return Ok(self.branch);
         }
         let prev = &self.prev;
@@ -305,7 +317,7 @@ impl Track {
                     place(q, sa, &a);
                     let (a4, b4) = (&sa[4], &sb[4]);
                     if (b4.d1 - a4.d1).abs() > 1e-9 && (b4.d1 - r).abs() < (a4.d1 - r).abs() {
-                        q[4] = Jet::new(a[4], b4.d1, b4.d2);
+                        (q.1[4], q.2[4]) = (b4.d1, b4.d2);
                         return Ok(tb);
                     }
                     return Ok(self.branch);
@@ -325,7 +337,7 @@ impl Track {
             // the own branch fails: the twin only if the path continues into it
             (None, Some(((sb, b), tb)), Err(e)) => {
                 place(q, sb, &b);
-                if self.unexplained(cx, q).1 > JUMP_TOLERANCE {
+                if self.unexplained(cx, &joined((q.0, q.1, q.2))).1 > JUMP_TOLERANCE {
                     Err(Reason::Ik(*e))
                 } else {
                     Ok(tb)
@@ -372,7 +384,7 @@ impl Track {
         worst
     }
 
-    /// Whether sample `k`'s joints, as values, rates and accelerations ([`split`]), pass
+    /// Whether sample `k`'s joints, as values, rates and accelerations ([`Split`]), pass
     /// every check of [`Track::check`]: all of them at once, without a branch per
     /// coordinate (`false` may also mean a limit is NaN, which `check` itself then judges).
     /// On the split arrays, two coordinates go in one SSE2 instruction.
@@ -401,20 +413,19 @@ impl Track {
         ok
     }
 
-    /// The checks of sample `k`'s joints `q` (`split` are their parts, [`split`]) before
-    /// the dynamics: finite, no jump, no kink, in range and within the rate limits.
+    /// The checks of sample `k`'s joints `q` (values, rates, accelerations: [`Split`])
+    /// before the dynamics: finite, no jump, no kink, in range and within the rate limits.
     pub(super) fn check<M: ArmModel>(
         &self,
         model: &M,
         cx: &Context,
         k: usize,
-        q: &[Jet; DOF],
-        split: Split,
+        q: Split,
     ) -> Result<(), Reason> {
-        if self.passes(cx, k, split) {
+        if self.passes(cx, k, q) {
             return Ok(());
         }
-        self.check_each(model, cx, k, q)
+        self.check_each(model, cx, k, &joined(q))
     }
 
     /// [`Track::check`] one check after the other: which fails first, and by how much.
@@ -473,7 +484,7 @@ impl Track {
     }
 
     /// Sample `k` at time `t`, the joints `(qv, qd, qdd)` (values, rates, accelerations:
-    /// [`split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
+    /// [`Split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
     /// values `m`: the checks of the dynamics, and accumulation.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn step<M: ArmModel>(

@@ -5,6 +5,11 @@
 use super::*;
 use kidym_runtime::Model;
 
+/// A sample's joint values, rates and accelerations: the parts of its jets.
+fn split(q: &[Jet; DOF]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
+    (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2))
+}
+
 /// Just enough of an arm for the checks: names (the detailed checks put them in reasons).
 struct Names;
 
