@@ -542,11 +542,18 @@ impl Track {
         let (mut drawn, mut absolute, mut electrical) = (0.0, 0.0, 0.0);
         let p: [f64; DOF] = core::array::from_fn(|i| m[i] * qd[i]);
         self.rough.observe(k, &p);
+        // the sums in order, one loop each: the independent ones then go in SSE2 pairs
         for i in 0..DOF {
-            s.work[i] += f * p[i];
             drawn += p[i].max(0.0);
             absolute += p[i].abs();
+        }
+        for i in 0..DOF {
+            s.work[i] += f * p[i];
+        }
+        for i in 0..DOF {
             s.peak_drive[i] = raised(s.peak_drive[i], m[i].abs());
+        }
+        for i in 0..DOF {
             s.peak_rate[i] = raised(s.peak_rate[i], qd[i].abs());
         }
         if let Some(motors) = &cx.motors {
