@@ -107,16 +107,14 @@ pub fn finish<S: Scalar>(
     finish_checked(solution, pose, ranges, hint, reach_tolerance)
 }
 
-/// [`finish`] of a solution whose `pose` has passed [`check_pose`] already: what a
-/// generated `ik_all` calls for each configuration after checking the one pose once.
-pub fn finish_checked<S: Scalar>(
+/// The reach checks of [`finish_checked`], one after the other: which boundary a solution
+/// lies beyond, and by how much (`Ok` if none).
+fn out_of_reach<S: Scalar>(
     solution: &ClosedForm<S>,
     pose: &Pose<S>,
-    ranges: &[Option<(f64, f64)>; 6],
-    hint: &[f64; 6],
     reach_tolerance: f64,
-) -> Result<[S; 6], IkError> {
-    let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
+    boundaries: &[Boundary; 3],
+) -> Result<(), IkError> {
     if solution.excess.iter().any(|e| !e.value().is_finite()) {
         // A position so far (beyond ~1e154 m) that the squares of the closed forms
         // overflow: out of reach by its distance from the base, which any arm's reach
@@ -135,6 +133,27 @@ pub fn finish_checked<S: Scalar>(
             let by = if by.is_finite() { by } else { f64::INFINITY };
             return Err(IkError::OutOfReach { boundary: *b, by });
         }
+    }
+    Ok(())
+}
+
+/// [`finish`] of a solution whose `pose` has passed [`check_pose`] already: what a
+/// generated `ik_all` calls for each configuration after checking the one pose once.
+pub fn finish_checked<S: Scalar>(
+    solution: &ClosedForm<S>,
+    pose: &Pose<S>,
+    ranges: &[Option<(f64, f64)>; 6],
+    hint: &[f64; 6],
+    reach_tolerance: f64,
+) -> Result<[S; 6], IkError> {
+    let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
+    // the common case, every excess finite and within the tolerance, in one branch: the
+    // checks one after the other only otherwise (they pass it alike)
+    let within = (solution.excess.iter()).fold(true, |ok, e| {
+        ok & e.value().is_finite() & (e.value() <= reach_tolerance)
+    });
+    if !within {
+        out_of_reach(solution, pose, reach_tolerance, &boundaries)?;
     }
     // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
     // culprit is looked for only when there is one.
