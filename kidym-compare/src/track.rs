@@ -389,19 +389,26 @@ impl Track {
     /// coordinate (`false` may also mean a limit is NaN, which `check` itself then judges).
     /// On the split arrays, two coordinates go in one SSE2 instruction.
     #[inline]
-    fn passes(&self, cx: &Context, k: usize, (qv, qd, qdd): Split) -> bool {
-        let l = &cx.limits;
+    fn passes(&self, cx: &Context, k: usize, q: Split) -> bool {
+        if k > 0 {
+            self.passes_all::<true>(cx, q)
+        } else {
+            self.passes_all::<false>(cx, q)
+        }
+    }
+
+    /// [`Track::passes`] with the checks against the previous sample (`STEP`) or without
+    /// them (the first sample): one loop either way.
+    #[inline(always)]
+    fn passes_all<const STEP: bool>(&self, cx: &Context, (qv, qd, qdd): Split) -> bool {
+        let (l, h) = (&cx.limits, cx.h);
         let mut ok = true;
         for i in 0..DOF {
             let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
             // 0 unless some number is infinite or NaN
             ok &= v * 0.0 + d1 * 0.0 + d2 * 0.0 == 0.0;
             ok &= (l.lo[i] <= v) & (v <= l.hi[i]) & (d1.abs() <= l.rate[i]);
-        }
-        if k > 0 {
-            let h = cx.h;
-            for i in 0..DOF {
-                let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
+            if STEP {
                 let (p, r, a) = (self.prev[i], self.prev_rate[i], self.prev_acc[i]);
                 let jump = (v - p - 0.5 * h * (d1 + r)).abs();
                 let kink = (d1 - r - 0.5 * h * (d2 + a)).abs();
