@@ -550,18 +550,18 @@ impl Track {
         let p: [f64; DOF] = core::array::from_fn(|i| m[i] * qd[i]);
         self.rough.observe(k, &p);
         // the sums in order, one loop each: the independent ones then go in SSE2 pairs
-        for i in 0..DOF {
-            drawn += p[i].max(0.0);
-            absolute += p[i].abs();
+        for &x in &p {
+            drawn += x.max(0.0);
+            absolute += x.abs();
         }
-        for i in 0..DOF {
-            s.work[i] += f * p[i];
+        for (w, &x) in s.work.iter_mut().zip(&p) {
+            *w += f * x;
         }
-        for i in 0..DOF {
-            s.peak_drive[i] = raised(s.peak_drive[i], m[i].abs());
+        for (peak, x) in s.peak_drive.iter_mut().zip(m) {
+            *peak = raised(*peak, x.abs());
         }
-        for i in 0..DOF {
-            s.peak_rate[i] = raised(s.peak_rate[i], qd[i].abs());
+        for (peak, x) in s.peak_rate.iter_mut().zip(qd) {
+            *peak = raised(*peak, x.abs());
         }
         if let Some(motors) = &cx.motors {
             for i in 0..DOF {
