@@ -148,9 +148,10 @@ fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
     }
 }
 
-/// A peak raised to `x`: `peak.max(x)` for a peak that is never NaN (it starts at 0 and
-/// takes only absolute values, so also never −0), in one `maxsd` — `f64::max` also covers a
-/// NaN `peak`, four instructions more, and this runs 12 times per path and sample.
+/// A peak raised to `x`: `peak.max(x)`, bit for bit, for a `peak` that is never NaN and
+/// never −0 (every caller's starts at 0 or is an absolute value, and takes only absolute
+/// values), in one `maxsd` — `f64::max` also covers a NaN `peak`, four instructions more,
+/// and this runs ~20 times per path and sample. A NaN `x` leaves the peak, as with `max`.
 #[inline(always)]
 fn raised(peak: f64, x: f64) -> f64 {
     if x > peak { x } else { peak }
