@@ -1,7 +1,7 @@
 //! The one pass over time that follows every configuration side by side.
 
 use crate::singular::{self, Sides};
-use crate::track::{Context, DOF, Limits, Solution, Track, split};
+use crate::track::{Context, DOF, Limits, Solution, Track, joined, split_into};
 use crate::{Comparison, Configuration, Criterion, Options, Reason, select};
 use kidym_runtime::ik::{Boundary, IkError};
 use kidym_runtime::motion::ToolMotion;
@@ -237,12 +237,13 @@ fn follow<M: ArmModel, P: ToolMotion>(
         let mut due = 0;
         for tr in tracks.iter_mut().filter(|tr| tr.failed.is_none()) {
             let twin = cx.twins[tr.branch];
-            let chosen = tr.choose(cx, k, &out);
+            // the joints are written where the dynamics reads them, and checked there
+            let j = due;
+            let mut q = (&mut qv[j], &mut qd[j], &mut qdd[j]);
+            let mut chosen = tr.choose(cx, k, &out, &mut q);
             let rebuild_at = match &chosen {
-                Ok((q, _))
-                    if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) =>
-                {
-                    Some((*q, q[4].d1, false))
+                Ok(_) if singular::on_singularity(&out, tr.branch, twin, &hints[tr.branch]) => {
+                    Some((joined((q.0, q.1, q.2)), q.1[4], false))
                 }
                 Err(Reason::Ik(IkError::Singular {
                     boundary: Boundary::Wrist,
@@ -265,33 +266,31 @@ fn follow<M: ArmModel, P: ToolMotion>(
                 }
                 _ => None,
             };
-            let chosen = match rebuild_at {
-                Some((at, rate, shoulder)) => {
-                    let s = sides.get_or_insert_with(|| match shoulder {
-                        false => Sides::evaluate(model, motion, t, rate, &hints),
-                        true => Sides::evaluate_shoulder(model, motion, t, rate, &hints),
-                    });
-                    let previous = (k > 0).then_some(&tr.prev);
-                    match s.rebuild(tr.branch, &cx.twins, previous, &at, shoulder) {
-                        Some(rebuilt) => Ok(rebuilt),
-                        None => chosen,
-                    }
+            if let Some((at, rate, shoulder)) = rebuild_at {
+                let s = sides.get_or_insert_with(|| match shoulder {
+                    false => Sides::evaluate(model, motion, t, rate, &hints),
+                    true => Sides::evaluate_shoulder(model, motion, t, rate, &hints),
+                });
+                let previous = (k > 0).then_some(&tr.prev);
+                if let Some((rebuilt, b)) = s.rebuild(tr.branch, &cx.twins, previous, &at, shoulder)
+                {
+                    split_into(&mut q, &rebuilt);
+                    chosen = Ok(b);
                 }
-                None => chosen,
+            }
+            let b = match chosen {
+                Ok(b) => b,
+                Err(reason) => {
+                    tr.fail(t, reason);
+                    continue;
+                }
             };
-            // the joints checked where they lie (a moved result is ~200 bytes)
-            let checked = match &chosen {
-                Ok((q, _)) => tr.check(model, cx, k, q),
-                Err(_) => Ok(()),
-            };
-            match (chosen, checked) {
-                (Ok((q, b)), Ok(())) => {
-                    let j = due;
+            match tr.check(model, cx, k, (q.0, q.1, q.2)) {
+                Ok(()) => {
                     branches[j] = b;
-                    (qv[j], qd[j], qdd[j]) = split(&q);
                     due += 1;
                 }
-                (Err(reason), _) | (_, Err(reason)) => tr.fail(t, reason),
+                Err(reason) => tr.fail(t, reason),
             }
         }
         // the dynamics of every path that passed the checks, at once (on SIMD lanes in

@@ -5,7 +5,7 @@ use crate::resolution::{self, Roughness};
 use crate::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
 use kidym_runtime::ik::{self, Boundary, IkError};
 use kidym_runtime::quadrature::{sample_time, simpson_factor};
-use kidym_runtime::{ArmModel, Jet, Motor, Scalar};
+use kidym_runtime::{ArmModel, Jet, Motor};
 
 /// The largest step (rad) of a joint between two samples that its rates leave unexplained,
 /// `|q_k − q_{k−1} − h (q̇_k + q̇_{k−1}) / 2|` (the trapezoid rule's error, `O(h³)` on a
@@ -74,9 +74,23 @@ impl Limits {
 }
 
 /// A sample's joint values, rates and accelerations: the parts of its jets.
+pub(super) type Split<'a> = (&'a [f64; DOF], &'a [f64; DOF], &'a [f64; DOF]);
+
+/// Where a sample's joint values, rates and accelerations are written: the dynamics'
+/// inputs, so that the chosen joints are written once, where they are used.
+pub(super) type SplitMut<'a> = (&'a mut [f64; DOF], &'a mut [f64; DOF], &'a mut [f64; DOF]);
+
+/// `s` split into `q`: its values, rates and accelerations.
 #[inline(always)]
-pub(super) fn split(q: &[Jet; DOF]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
-    (q.map(|x| x.v), q.map(|x| x.d1), q.map(|x| x.d2))
+pub(super) fn split_into(q: &mut SplitMut, s: &[Jet; DOF]) {
+    for (i, x) in s.iter().enumerate() {
+        (q.0[i], q.1[i], q.2[i]) = (x.v, x.d1, x.d2);
+    }
+}
+
+/// The jets of a sample's split parts (for the rare paths that need them whole).
+pub(super) fn joined((qv, qd, qdd): Split) -> [Jet; DOF] {
+    core::array::from_fn(|i| Jet::new(qv[i], qd[i], qdd[i]))
 }
 
 /// Running Simpson sums (in units of `h/3`) and peaks.
@@ -113,22 +127,41 @@ pub(super) struct Track {
     pub(super) turns_tried: bool,
 }
 
-/// `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`] of one
-/// candidate, without its search.
-#[inline]
-fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [Jet; DOF] {
-    core::array::from_fn(|i| {
-        let v = q[i].v;
-        q[i].shifted(ik::unwrap_near(v, prev[i]) - v)
-    })
+/// The values of `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`]
+/// of one candidate, without its search (`v + (u − v)` for the unwrapped `u`, the bits of
+/// `Jet::shifted` by `u − v`). Values only: the derivatives stay where they are, and only
+/// the chosen one of two candidates is assembled ([`place`]). Not inlined: on its own it
+/// compiles to pairs (SSE2), inlined into `Track::choose` to one value at a time.
+#[inline(never)]
+fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
+    // gathered first, so that the arithmetic runs on pairs
+    let v: [f64; DOF] = core::array::from_fn(|i| q[i].v);
+    core::array::from_fn(|i| v[i] + (ik::unwrap_near(v[i], prev[i]) - v[i]))
 }
 
-/// The largest joint distance between `q` and `prev`.
+/// `q` set to `s` with the values `v` ([`toward`]).
 #[inline]
-fn distance(q: &[Jet; DOF], prev: &[f64; DOF]) -> f64 {
-    (0..DOF)
-        .map(|i| (q[i].v - prev[i]).abs())
-        .fold(0.0, f64::max)
+fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
+    *q.0 = *v;
+    for (i, x) in s.iter().enumerate() {
+        (q.1[i], q.2[i]) = (x.d1, x.d2);
+    }
+}
+
+/// A peak raised to `x`: `peak.max(x)`, bit for bit, for a `peak` that is never NaN and
+/// never −0 (every caller's starts at 0 or is an absolute value, and takes only absolute
+/// values), in one `maxsd` — `f64::max` also covers a NaN `peak`, four instructions more,
+/// and this runs ~20 times per path and sample. A NaN `x` leaves the peak, as with `max`.
+#[inline(always)]
+fn raised(peak: f64, x: f64) -> f64 {
+    if x > peak { x } else { peak }
+}
+
+/// The largest joint distance between the values `v` and `prev` (`f64::max`'s result: the
+/// running maximum starts at 0 and is never NaN).
+#[inline]
+fn distance(v: &[f64; DOF], prev: &[f64; DOF]) -> f64 {
+    (0..DOF).fold(0.0, |d, i| raised(d, (v[i] - prev[i]).abs()))
 }
 
 impl Track {
@@ -198,23 +231,28 @@ impl Track {
         }
     }
 
-    /// The joint vector of this sample: its branch's solution or its twin's, whichever is
-    /// nearer the previous sample (unwrapped toward it), and the branch it came from —
-    /// or, where that turns joint 1 by more than a quarter turn, the shoulder twin's
-    /// ([`Track::shoulder_twin`]).
+    /// The joint vector of this sample, written to `q` (values, rates, accelerations): its
+    /// branch's solution or its twin's, whichever is nearer the previous sample (unwrapped
+    /// toward it), and the branch it came from — or, where that turns joint 1 by more than
+    /// a quarter turn, the shoulder twin's ([`Track::shoulder_twin`]); `q` means nothing
+    /// after an error. (Written in place: a returned joint vector with its `Reason` is
+    /// ~200 bytes, moved twice, and then split.)
     pub(super) fn choose(
         &self,
         cx: &Context,
         k: usize,
         out: &[Solution],
-    ) -> Result<([Jet; DOF], usize), Reason> {
-        let chosen = self.choose_wrist(cx, k, out);
-        match &chosen {
-            Ok((q, _)) if k > 0 && (q[0].v - self.prev[0]).abs() > SHOULDER_TURN => {
-                self.shoulder_twin(cx, out).map_or(chosen, Ok)
-            }
-            _ => chosen,
+        q: &mut SplitMut,
+    ) -> Result<usize, Reason> {
+        let b = self.choose_wrist(cx, k, out, q)?;
+        if k > 0
+            && (q.0[0] - self.prev[0]).abs() > SHOULDER_TURN
+            && let Some((s, tb)) = self.shoulder_twin(cx, out)
+        {
+            split_into(q, &s);
+            return Ok(tb);
         }
+        Ok(b)
     }
 
     /// Where the wrist point crossed axis 1 of an arm without shoulder offset since the
@@ -253,45 +291,57 @@ impl Track {
         cx: &Context,
         k: usize,
         out: &[Solution],
-    ) -> Result<([Jet; DOF], usize), Reason> {
+        q: &mut SplitMut,
+    ) -> Result<usize, Reason> {
         // by reference: a solution is 152 bytes, and this runs for every path at every sample
         let own = &out[self.branch];
         if k == 0 {
-            return own.map(|q| (q, self.branch)).map_err(Reason::Ik);
+            let s = own.as_ref().map_err(|e| Reason::Ik(*e))?;
+            split_into(q, s);
+            return Ok(self.branch);
         }
-        let near = |s: &Solution| s.as_ref().ok().map(|s| toward(s, &self.prev));
-        let twin = cx.twins[self.branch].and_then(|b| near(&out[b]).map(|s| (s, b)));
-        match (near(own), twin, own) {
-            (Some(a), Some((b, tb)), _) => {
-                let (da, db) = (distance(&a, &self.prev), distance(&b, &self.prev));
-                if (a[4].v - b[4].v).abs() < 1e-9 {
+        let prev = &self.prev;
+        fn near<'a>(s: &'a Solution, prev: &[f64; DOF]) -> Option<(&'a [Jet; DOF], [f64; DOF])> {
+            s.as_ref().ok().map(|s| (s, toward(s, prev)))
+        }
+        let twin = cx.twins[self.branch].and_then(|b| near(&out[b], prev).map(|s| (s, b)));
+        match (near(own, prev), twin, own) {
+            (Some((sa, a)), Some(((sb, b), tb)), _) => {
+                let (da, db) = (distance(&a, prev), distance(&b, prev));
+                if (a[4] - b[4]).abs() < 1e-9 {
                     // Exactly on the wrist singularity both branches have the middle wrist
                     // angle of the alignment; its rate there is one-sided, +ψ̇ in one branch
                     // and −ψ̇ in the other. The path goes on in the branch whose rate
                     // continues its own (the values of the free wrist angles are this
                     // branch's, kept by its hint).
                     let r = self.prev_rate[4];
-                    if (b[4].d1 - a[4].d1).abs() > 1e-9 && (b[4].d1 - r).abs() < (a[4].d1 - r).abs()
-                    {
-                        let mut q = a;
-                        q[4] = Jet::new(a[4].v, b[4].d1, b[4].d2);
-                        return Ok((q, tb));
+                    place(q, sa, &a);
+                    let (a4, b4) = (&sa[4], &sb[4]);
+                    if (b4.d1 - a4.d1).abs() > 1e-9 && (b4.d1 - r).abs() < (a4.d1 - r).abs() {
+                        (q.1[4], q.2[4]) = (b4.d1, b4.d2);
+                        return Ok(tb);
                     }
-                    return Ok((a, self.branch));
+                    return Ok(self.branch);
                 }
                 if db < da {
-                    Ok((b, tb))
+                    place(q, sb, &b);
+                    Ok(tb)
                 } else {
-                    Ok((a, self.branch))
+                    place(q, sa, &a);
+                    Ok(self.branch)
                 }
             }
-            (Some(a), _, _) => Ok((a, self.branch)),
+            (Some((sa, a)), _, _) => {
+                place(q, sa, &a);
+                Ok(self.branch)
+            }
             // the own branch fails: the twin only if the path continues into it
-            (None, Some((b, tb)), Err(e)) => {
-                if self.unexplained(cx, &b).1 > JUMP_TOLERANCE {
+            (None, Some(((sb, b), tb)), Err(e)) => {
+                place(q, sb, &b);
+                if self.unexplained(cx, &joined((q.0, q.1, q.2))).1 > JUMP_TOLERANCE {
                     Err(Reason::Ik(*e))
                 } else {
-                    Ok((b, tb))
+                    Ok(tb)
                 }
             }
             (None, _, Err(e)) => Err(Reason::Ik(*e)),
@@ -335,42 +385,55 @@ impl Track {
         worst
     }
 
-    /// Whether sample `k`'s joints `q` pass every check of [`Track::check`]: all of them at
-    /// once, without a branch per coordinate (`false` may also mean a limit is NaN, which
-    /// `check` itself then judges).
+    /// Whether sample `k`'s joints, as values, rates and accelerations ([`Split`]), pass
+    /// every check of [`Track::check`]: all of them at once, without a branch per
+    /// coordinate (`false` may also mean a limit is NaN, which `check` itself then judges).
+    /// On the split arrays, two coordinates go in one SSE2 instruction.
     #[inline]
-    fn passes(&self, cx: &Context, k: usize, q: &[Jet; DOF]) -> bool {
-        let l = &cx.limits;
-        // stays 0 unless some number is infinite or NaN
-        let mut non_finite = 0.0;
+    fn passes(&self, cx: &Context, k: usize, q: Split) -> bool {
+        if k > 0 {
+            self.passes_all::<true>(cx, q)
+        } else {
+            self.passes_all::<false>(cx, q)
+        }
+    }
+
+    /// [`Track::passes`] with the checks against the previous sample (`STEP`) or without
+    /// them (the first sample): one loop either way.
+    #[inline(always)]
+    fn passes_all<const STEP: bool>(&self, cx: &Context, (qv, qd, qdd): Split) -> bool {
+        let (l, h) = (&cx.limits, cx.h);
         let mut ok = true;
-        for (i, x) in q.iter().enumerate() {
-            non_finite += x.v * 0.0 + x.d1 * 0.0 + x.d2 * 0.0;
-            ok &= (l.lo[i] <= x.v) & (x.v <= l.hi[i]) & (x.d1.abs() <= l.rate[i]);
-            if k > 0 {
-                let jump = (x.v - self.prev[i] - 0.5 * cx.h * (x.d1 + self.prev_rate[i])).abs();
-                let a = self.prev_acc[i];
-                let kink = (x.d1 - self.prev_rate[i] - 0.5 * cx.h * (x.d2 + a)).abs();
-                let explained = cx.h * x.d2.abs().max(a.abs());
+        for i in 0..DOF {
+            let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
+            // 0 unless some number is infinite or NaN
+            ok &= v * 0.0 + d1 * 0.0 + d2 * 0.0 == 0.0;
+            ok &= (l.lo[i] <= v) & (v <= l.hi[i]) & (d1.abs() <= l.rate[i]);
+            if STEP {
+                let (p, r, a) = (self.prev[i], self.prev_rate[i], self.prev_acc[i]);
+                let jump = (v - p - 0.5 * h * (d1 + r)).abs();
+                let kink = (d1 - r - 0.5 * h * (d2 + a)).abs();
+                // the previous acceleration passed these checks: never NaN
+                let explained = h * raised(a.abs(), d2.abs());
                 ok &= (jump <= JUMP_TOLERANCE) & !((kink > explained) & (kink > KINK_TOLERANCE));
             }
         }
-        ok & (non_finite == 0.0)
+        ok
     }
 
-    /// The checks of sample `k`'s joints `q` before the dynamics: finite, no jump, no kink,
-    /// in range and within the rate limits.
+    /// The checks of sample `k`'s joints `q` (values, rates, accelerations: [`Split`])
+    /// before the dynamics: finite, no jump, no kink, in range and within the rate limits.
     pub(super) fn check<M: ArmModel>(
         &self,
         model: &M,
         cx: &Context,
         k: usize,
-        q: &[Jet; DOF],
+        q: Split,
     ) -> Result<(), Reason> {
         if self.passes(cx, k, q) {
             return Ok(());
         }
-        self.check_each(model, cx, k, q)
+        self.check_each(model, cx, k, &joined(q))
     }
 
     /// [`Track::check`] one check after the other: which fails first, and by how much.
@@ -429,7 +492,7 @@ impl Track {
     }
 
     /// Sample `k` at time `t`, the joints `(qv, qd, qdd)` (values, rates, accelerations:
-    /// [`split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
+    /// [`Split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
     /// values `m`: the checks of the dynamics, and accumulation.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn step<M: ArmModel>(
@@ -438,7 +501,7 @@ impl Track {
         cx: &Context,
         k: usize,
         t: f64,
-        (qv, qd, qdd): (&[f64; DOF], &[f64; DOF], &[f64; DOF]),
+        (qv, qd, qdd): Split,
         branch: usize,
         m: &[f64; DOF],
     ) -> Result<(), Reason> {
@@ -487,12 +550,19 @@ impl Track {
         let (mut drawn, mut absolute, mut electrical) = (0.0, 0.0, 0.0);
         let p: [f64; DOF] = core::array::from_fn(|i| m[i] * qd[i]);
         self.rough.observe(k, &p);
-        for i in 0..DOF {
-            s.work[i] += f * p[i];
-            drawn += p[i].max(0.0);
-            absolute += p[i].abs();
-            s.peak_drive[i] = s.peak_drive[i].max(m[i].abs());
-            s.peak_rate[i] = s.peak_rate[i].max(qd[i].abs());
+        // the sums in order, one loop each: the independent ones then go in SSE2 pairs
+        for &x in &p {
+            drawn += x.max(0.0);
+            absolute += x.abs();
+        }
+        for (w, &x) in s.work.iter_mut().zip(&p) {
+            *w += f * x;
+        }
+        for (peak, x) in s.peak_drive.iter_mut().zip(m) {
+            *peak = raised(*peak, x.abs());
+        }
+        for (peak, x) in s.peak_rate.iter_mut().zip(qd) {
+            *peak = raised(*peak, x.abs());
         }
         if let Some(motors) = &cx.motors {
             for i in 0..DOF {
