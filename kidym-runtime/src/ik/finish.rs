@@ -107,13 +107,15 @@ pub fn finish<S: Scalar>(
     finish_checked(solution, pose, ranges, hint, reach_tolerance)
 }
 
+/// The boundaries of a closed form's `excess` and `spread`, in their order.
+const BOUNDARIES: [Boundary; 3] = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
+
 /// The reach checks of [`finish_checked`], one after the other: which boundary a solution
 /// lies beyond, and by how much (`Ok` if none).
 fn out_of_reach<S: Scalar>(
     solution: &ClosedForm<S>,
     pose: &Pose<S>,
     reach_tolerance: f64,
-    boundaries: &[Boundary; 3],
 ) -> Result<(), IkError> {
     if solution.excess.iter().any(|e| !e.value().is_finite()) {
         // A position so far (beyond ~1e154 m) that the squares of the closed forms
@@ -127,7 +129,7 @@ fn out_of_reach<S: Scalar>(
             });
         }
     }
-    for (k, b) in boundaries.iter().enumerate() {
+    for (k, b) in BOUNDARIES.iter().enumerate() {
         let by = solution.excess[k].value();
         if by > reach_tolerance || !by.is_finite() {
             let by = if by.is_finite() { by } else { f64::INFINITY };
@@ -146,14 +148,13 @@ pub fn finish_checked<S: Scalar>(
     hint: &[f64; 6],
     reach_tolerance: f64,
 ) -> Result<[S; 6], IkError> {
-    let boundaries = [Boundary::Shoulder, Boundary::Elbow, Boundary::Wrist];
     // the common case, every excess finite and within the tolerance, in one branch: the
     // checks one after the other only otherwise (they pass it alike)
     let within = (solution.excess.iter()).fold(true, |ok, e| {
         ok & e.value().is_finite() & (e.value() <= reach_tolerance)
     });
     if !within {
-        out_of_reach(solution, pose, reach_tolerance, &boundaries)?;
+        out_of_reach(solution, pose, reach_tolerance)?;
     }
     // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
     // culprit is looked for only when there is one.
@@ -177,7 +178,7 @@ pub fn finish_checked<S: Scalar>(
                     return Err(IkError::TooFast { rate });
                 }
                 return Err(IkError::Singular {
-                    boundary: boundaries[k],
+                    boundary: BOUNDARIES[k],
                     rate,
                 });
             }
