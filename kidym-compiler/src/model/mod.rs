@@ -20,6 +20,7 @@ pub mod suggest;
 mod validate;
 mod validate_bodies;
 mod validate_ik;
+mod validate_joints;
 mod validate_limits;
 mod validate_motion;
 mod validate_values;
