@@ -19,6 +19,7 @@ pub mod derive;
 pub mod family;
 pub mod geometry;
 pub mod points;
+pub mod rates;
 pub mod subproblems;
 pub mod three_parallel;
 
@@ -108,12 +109,7 @@ pub fn derive_programs(
     if family::choose(model, tree, spec)? == Solver::ThreeParallel {
         return three_parallel::derive_programs(model, tree, spec).map(Some);
     }
-    let arm = Arm::new(model, tree, spec)?;
-    // The zero pose's shoulder side, for configurations that leave it open.
-    let zero_side = configs::classify(&arm, &[0.0; 3])
-        .0
-        .unwrap_or(Shoulder::Right);
-    let (names, signs) = assign_signs(spec, configs::sign_map(&arm), zero_side)?;
+    let (arm, names, signs) = spherical_setup(model, tree, spec)?;
     let refine = arm.needs_refinement();
     let hint_joints = hint_joints(&arm);
     let mut configurations = Vec::new();
@@ -138,24 +134,7 @@ pub fn derive_programs(
             .map_err(internal)?;
         configurations.push(program);
     }
-    // Every configuration at once, each with its own hint (its previous sample).
-    let hint_names: Vec<String> = (0..names.len())
-        .flat_map(|c| hint_joints.iter().map(move |&j| format!("{}_{c}", HINT[j])))
-        .collect();
-    let mut all = Vec::new();
-    for (c, s) in signs.iter().enumerate() {
-        let free = free_angles(&mut g, &arm, &hint_joints, &format!("_{c}"));
-        let sol = solve(&mut g, &arm, &rt, pt, free, *s);
-        let outputs = raw_outputs(&arm, &sol);
-        name_outputs(&mut g, model, &outputs, &format!("_{}", names[c]));
-        all.extend_from_slice(&outputs);
-    }
-    let all_inputs: Vec<VarId> = POSE
-        .iter()
-        .map(|n| n.to_string())
-        .chain(hint_names.iter().cloned())
-        .map(|n| g.var_id(&n).expect("declared"))
-        .collect();
+    let (all_inputs, all) = all_outputs(&mut g, model, &arm, &names, &signs, &hint_joints);
     let all = g.lower("ik_all", &all_inputs, &all).map_err(internal)?;
     let points_program = points_program(model, tree, spec)?;
     Ok(Some(IkPrograms {
@@ -171,6 +150,55 @@ pub fn derive_programs(
         all,
         points: points_program,
     }))
+}
+
+/// The spherical-wrist arm of a model and its configurations' names and root signs.
+fn spherical_setup(
+    model: &Model,
+    tree: &JointTree,
+    spec: &IkSpec,
+) -> Result<(Arm, Vec<String>, Vec<Signs>), Vec<Diagnostic>> {
+    let arm = Arm::new(model, tree, spec)?;
+    // The zero pose's shoulder side, for configurations that leave it open.
+    let zero_side = configs::classify(&arm, &[0.0; 3])
+        .0
+        .unwrap_or(Shoulder::Right);
+    let (names, signs) = assign_signs(spec, configs::sign_map(&arm), zero_side)?;
+    Ok((arm, names, signs))
+}
+
+/// Every configuration at once, each with its own hint (its previous sample), built in
+/// `g`: the inputs (the pose, then the hints) and the outputs (each configuration's
+/// [`raw_outputs`], named).
+fn all_outputs(
+    g: &mut Graph,
+    model: &Model,
+    arm: &Arm,
+    names: &[String],
+    signs: &[Signs],
+    hint_joints: &[usize],
+) -> (Vec<VarId>, Vec<ExprId>) {
+    let pv: Vec<ExprId> = POSE.iter().map(|n| g.var(n)).collect();
+    let rt = derive::quaternion_matrix(g, [pv[3], pv[4], pv[5], pv[6]]);
+    let pt: V3 = [pv[0], pv[1], pv[2]];
+    let hint_names: Vec<String> = (0..names.len())
+        .flat_map(|c| hint_joints.iter().map(move |&j| format!("{}_{c}", HINT[j])))
+        .collect();
+    let mut all = Vec::new();
+    for (c, s) in signs.iter().enumerate() {
+        let free = free_angles(g, arm, hint_joints, &format!("_{c}"));
+        let sol = solve(g, arm, &rt, pt, free, *s);
+        let outputs = raw_outputs(arm, &sol);
+        name_outputs(g, model, &outputs, &format!("_{}", names[c]));
+        all.extend_from_slice(&outputs);
+    }
+    let inputs: Vec<VarId> = POSE
+        .iter()
+        .map(|n| n.to_string())
+        .chain(hint_names.iter().cloned())
+        .map(|n| g.var_id(&n).expect("declared"))
+        .collect();
+    (inputs, all)
 }
 
 /// The joints (chain order) whose hint values the programs read: joint 1 where the
