@@ -7,7 +7,9 @@
 //! - [`configs`]: what the signs are called (shoulder, elbow, wrist);
 //! - [`points`]: the tool pose from three of its points; matrix → quaternion;
 //! - [`three_parallel`]: the second family (axes 2, 3, 4 parallel: the UR layout);
-//! - [`family`]: which solver a model gets (`solver = "auto"`: the first family that fits).
+//! - [`family`]: which solver a model gets (`solver = "auto"`: the first family that fits);
+//! - `rates`, `rates_jet` (tests only): symbolic time derivatives of `ik_all`, an
+//!   experiment measured against the jets (docs/generated-code.md).
 //!
 //! [`derive_programs`] produces the programs the function catalogue
 //! ([`crate::catalogue`]) turns into `ik_<configuration>` for each configuration, `ik_all`
@@ -19,7 +21,10 @@ pub mod derive;
 pub mod family;
 pub mod geometry;
 pub mod points;
-pub mod rates;
+#[cfg(test)]
+mod rates;
+#[cfg(test)]
+mod rates_jet;
 pub mod subproblems;
 pub mod three_parallel;
 

@@ -1,6 +1,8 @@
-//! `ik_all` with its time derivatives taken symbolically: the closed forms' joint values
-//! differentiated along the pose's motion ([`Graph::directional_all`]) at compile time,
-//! hash-consed and folded with the values, instead of evaluated on jets at run time.
+//! An experiment (test-only; docs/generated-code.md reports it): `ik_all` with its time
+//! derivatives taken symbolically at compile time — the closed forms' joint values
+//! differentiated along the pose's motion, hash-consed and folded with the values —
+//! instead of evaluated on jets at run time. Measured, it is not worth a generated
+//! function: see the counts in `rates_tests.rs`.
 //!
 //! The pose inputs `x, y, z, qw, qx, qy, qz` get a rate (`x_v`, ...) and an acceleration
 //! (`x_a`, ...) each; the hints are constants along the motion (as the jets' `ik_all`
@@ -17,20 +19,27 @@ use std::collections::HashMap;
 /// three spreads.
 const PER_CONFIGURATION: usize = 12;
 
-/// The program `ik_all_rates`: inputs the pose, its rates, its accelerations, then the
-/// hints; outputs `ik_all`'s (each configuration's q, excess, spread), then every
-/// configuration's six joint rates, then their six accelerations. `None` for a model
-/// without a spherical-wrist IK.
-pub fn all_with_rates(model: &Model, tree: &JointTree) -> Result<Option<Program>, Vec<Diagnostic>> {
-    build(model, tree, true)
+/// How the derivatives are built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variant {
+    /// The joint rates only: [`Graph::directional_all`] once.
+    RatesOnly,
+    /// Rates and accelerations: [`Graph::directional_all`] of the values, then of the rates.
+    Directional,
+    /// Rates and accelerations in one pass by the jets' formulas
+    /// ([`super::rates_jet::jet_parts`]).
+    JetFormulas,
 }
 
-/// [`all_with_rates`], or with `second_order` false the joint rates only (no second
-/// derivatives): what the first derivatives cost alone.
+/// The program `ik_all_rates`, its derivatives built as `variant` says: inputs the pose,
+/// its rates, its accelerations, then the hints; outputs `ik_all`'s (each configuration's
+/// q, excess, spread), then every configuration's six joint rates, then (but for
+/// [`Variant::RatesOnly`]) their six accelerations. `None` for a model without a
+/// spherical-wrist IK.
 pub fn build(
     model: &Model,
     tree: &JointTree,
-    second_order: bool,
+    variant: Variant,
 ) -> Result<Option<Program>, Vec<Diagnostic>> {
     let Some(spec) = &model.ik else {
         return Ok(None);
@@ -42,16 +51,29 @@ pub fn build(
     let hints = hint_joints(&arm);
     let mut g = Graph::new();
     let (inputs, values) = all_outputs(&mut g, model, &arm, &names, &signs, &hints);
-    let (rates, accelerations, first, second) = seeds(&mut g);
+    let Seeds {
+        rates,
+        accelerations,
+        first,
+        second,
+        accel,
+    } = seeds(&mut g);
     let q: Vec<ExprId> = values
         .chunks(PER_CONFIGURATION)
         .flat_map(|c| c[..6].to_vec())
         .collect();
-    let qd = g.directional_all(&q, &first);
-    let qdd = if second_order {
-        g.directional_all(&qd, &second)
-    } else {
-        Vec::new()
+    let (qd, qdd) = match variant {
+        Variant::RatesOnly => (g.directional_all(&q, &first), Vec::new()),
+        Variant::Directional => {
+            let qd = g.directional_all(&q, &first);
+            let qdd = g.directional_all(&qd, &second);
+            (qd, qdd)
+        }
+        Variant::JetFormulas => {
+            let parts = super::rates_jet::jet_parts(&mut g, &q, &first, &accel)
+                .expect("the IK builds no tan, asin, acos, atan, exp, ln or pow");
+            parts.into_iter().unzip()
+        }
     };
     let (pose, hint_inputs) = inputs.split_at(POSE.len());
     let all_inputs: Vec<VarId> = (pose.iter().chain(&rates).chain(&accelerations))
@@ -65,36 +87,49 @@ pub fn build(
     Ok(Some(program))
 }
 
-/// The pose's rate and acceleration variables, and the seeds of the first (pose → rate)
-/// and second (also rate → acceleration) time derivatives.
-#[allow(clippy::type_complexity)]
-fn seeds(
-    g: &mut Graph,
-) -> (
-    Vec<VarId>,
-    Vec<VarId>,
-    HashMap<VarId, ExprId>,
-    HashMap<VarId, ExprId>,
-) {
-    let (mut rates, mut accelerations) = (Vec::new(), Vec::new());
-    let (mut first, mut second) = (HashMap::new(), HashMap::new());
+/// The pose's rate and acceleration variables and the seeds of its time derivatives.
+struct Seeds {
+    /// `x_v`, ..., `qz_v`.
+    rates: Vec<VarId>,
+    /// `x_a`, ..., `qz_a`.
+    accelerations: Vec<VarId>,
+    /// The first time derivative's: pose → rate.
+    first: HashMap<VarId, ExprId>,
+    /// The second's, of expressions in the pose and its rates: pose → rate, rate →
+    /// acceleration.
+    second: HashMap<VarId, ExprId>,
+    /// Pose → acceleration (the jets' second part).
+    accel: HashMap<VarId, ExprId>,
+}
+
+fn seeds(g: &mut Graph) -> Seeds {
+    let mut s = Seeds {
+        rates: Vec::new(),
+        accelerations: Vec::new(),
+        first: HashMap::new(),
+        second: HashMap::new(),
+        accel: HashMap::new(),
+    };
     for n in POSE {
         let v = g.var_id(n).expect("declared");
-        let r = g.var(&format!("{n}_v"));
-        let a = g.var(&format!("{n}_a"));
-        let (rv, av) = (
-            g.var_id(&format!("{n}_v")).expect("declared"),
-            g.var_id(&format!("{n}_a")).expect("declared"),
-        );
-        first.insert(v, r);
-        second.insert(v, r);
-        second.insert(rv, a);
-        rates.push(rv);
-        accelerations.push(av);
+        let (rn, an) = (format!("{n}_v"), format!("{n}_a"));
+        let (r, a) = (g.var(&rn), g.var(&an));
+        let (rv, av) = (g.var_id(&rn), g.var_id(&an));
+        let (rv, av) = (rv.expect("declared"), av.expect("declared"));
+        s.first.insert(v, r);
+        s.second.insert(v, r);
+        s.second.insert(rv, a);
+        s.accel.insert(v, a);
+        s.rates.push(rv);
+        s.accelerations.push(av);
     }
-    (rates, accelerations, first, second)
+    s
 }
 
 #[cfg(test)]
 #[path = "rates_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "rates_harness.rs"]
+mod harness;

@@ -1,7 +1,8 @@
 use super::*;
 use crate::sym::{Arg, Func, Op, OpCount};
 
-fn model(file: &str) -> (Model, JointTree) {
+/// A shipped model and its joint tree.
+pub(super) fn model(file: &str) -> (Model, JointTree) {
     let path = format!("{}/../models/{file}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).expect("model file");
     let m = crate::model::parse_model(&path, &text).unwrap_or_else(|d| panic!("{}", d.render()));
@@ -53,6 +54,7 @@ fn jet_arithmetic(program: &Program) -> (usize, usize) {
     (ops, jet_products)
 }
 
+/// The calls and selects of a program, by kind.
 fn calls(program: &Program) -> String {
     let n = |op: Op| program.instrs.iter().filter(|i| i.op == op).count();
     format!(
@@ -67,24 +69,51 @@ fn calls(program: &Program) -> String {
     )
 }
 
+/// The counts docs/generated-code.md reports ("Symbolic rates of the IK"), per model:
+/// `ik_all`'s arithmetic on `f64`; with the joint rates; with rates and accelerations by
+/// `directional_all` twice; the same by the jets' formulas in one pass; and what the jets
+/// compute at run time ([`jet_arithmetic`]) with their jet × jet products.
 #[test]
 fn counts() {
-    for file in ["puma560.toml", "welder.toml"] {
+    for (file, expected) in [
+        ("puma560.toml", [465, 1460, 3322, 3283, 3665, 244]),
+        ("welder.toml", [499, 1531, 3440, 3406, 3791, 248]),
+    ] {
         let (m, tree) = model(file);
         let all = crate::ik::derive_programs(&m, &tree).unwrap().unwrap().all;
-        let rates = all_with_rates(&m, &tree).unwrap().unwrap();
-        let (v, r) = (OpCount::of(&all), OpCount::of(&rates));
-        let (jet, products) = jet_arithmetic(&all);
-        let first = OpCount::of(&build(&m, &tree, false).unwrap().unwrap());
-        eprintln!("{file}: values + first derivatives {first}");
+        let of = |v: Variant| OpCount::of(&build(&m, &tree, v).unwrap().unwrap());
+        let (values, rates, directional, jet_formulas) = (
+            OpCount::of(&all),
+            of(Variant::RatesOnly),
+            of(Variant::Directional),
+            of(Variant::JetFormulas),
+        );
+        let (jets, products) = jet_arithmetic(&all);
         eprintln!(
-            "{file}: values {} ({})\n  values + rates {} ({})\n  ratio {:.3}; jets {jet} arithmetic ({products} jet products), {:.3}x values",
-            v,
+            "{file}:\n  values {values} ({})\n  + rates {rates}\n  + rates, accelerations {directional}\n  the same by the jets' formulas {jet_formulas}\n  jets at run time: {jets} arithmetic ({products} jet products)",
             calls(&all),
-            r,
-            calls(&rates),
-            r.arithmetic() as f64 / v.arithmetic() as f64,
-            jet as f64 / v.arithmetic() as f64,
+        );
+        let got = [
+            values.arithmetic(),
+            rates.arithmetic(),
+            directional.arithmetic(),
+            jet_formulas.arithmetic(),
+            jets,
+            products,
+        ];
+        assert_eq!(got, expected, "{file}");
+        // divisions: one reciprocal per division, sqrt and atan2 by the jets' formulas;
+        // directional_all divides again in every derivative
+        assert_eq!(
+            (values.div, directional.div, jet_formulas.div),
+            (11, 99, 46)
+        );
+        // the same transcendental calls: the derivatives need no new atan2 or sqrt but
+        // for the one-sided rates of root_of_square
+        assert_eq!(values.inverse_trig, jet_formulas.inverse_trig);
+        assert_eq!(
+            (values.sqrt, directional.sqrt, jet_formulas.sqrt),
+            (20, 20, 24)
         );
     }
 }
@@ -110,14 +139,19 @@ impl Rng {
 #[test]
 fn rates_agree_with_jets() {
     use kidym_runtime::Jet;
-    for file in ["puma560.toml", "welder.toml"] {
+    for (file, variant) in [
+        ("puma560.toml", Variant::Directional),
+        ("welder.toml", Variant::Directional),
+        ("puma560.toml", Variant::JetFormulas),
+        ("welder.toml", Variant::JetFormulas),
+    ] {
         let (m, tree) = model(file);
         let all = crate::ik::derive_programs(&m, &tree).unwrap().unwrap().all;
-        let rates = all_with_rates(&m, &tree).unwrap().unwrap();
+        let rates = build(&m, &tree, variant).unwrap().unwrap();
         let n_conf = all.outputs.len() / PER_CONFIGURATION;
         let hints = all.inputs.len() - POSE.len();
         let mut rng = Rng(0x2545_f491_4f6c_dd1d);
-        let (mut worst, mut compared) = (0.0f64, 0usize);
+        let (mut worst, mut compared, mut same) = (0.0f64, 0usize, 0usize);
         for _ in 0..2000 {
             let p: Vec<f64> = (0..3).map(|_| 0.8 * rng.sym()).collect();
             let q: Vec<f64> = (0..4).map(|_| rng.sym()).collect();
@@ -151,12 +185,21 @@ fn rates_agree_with_jets() {
                     let e1 = (s1 - jet.d1).abs() / (1.0 + jet.d1.abs());
                     let e2 = (s2 - jet.d2).abs() / (1.0 + jet.d2.abs());
                     worst = worst.max(e1).max(e2);
+                    same += usize::from(s1.to_bits() == jet.d1.to_bits());
+                    same += usize::from(s2.to_bits() == jet.d2.to_bits());
                     compared += 1;
                 }
             }
         }
-        eprintln!("{file}: {compared} joint rates compared, worst relative difference {worst:.1e}");
+        eprintln!(
+            "{file} {variant:?}: {compared} joint rates compared, worst relative difference {worst:.1e}, {same} of {} parts bit for bit",
+            2 * compared
+        );
         assert!(compared > 10_000, "{file}: only {compared} compared");
         assert!(worst < 1e-12, "{file}: {worst:e}");
+        // the jets' own formulas and order: their bits, where products are not fused
+        if variant == Variant::JetFormulas && !cfg!(target_feature = "fma") {
+            assert_eq!(same, 2 * compared, "{file}: not all bit for bit");
+        }
     }
 }
