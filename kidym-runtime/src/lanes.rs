@@ -151,11 +151,15 @@ impl Scalar for Lanes {
         let (s, c) = <f64 as Scalar>::sin_cos_n(self.0);
         (Lanes(s), Lanes(c))
     }
-    /// Each angle's four lanes through `f64`'s batched kernel.
+    /// Each angle's four lanes through `f64`'s batched kernel ([`sin_cos_into`]).
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
-        let sc = x.map(Lanes::sin_cos);
-        (sc.map(|p| p.0), sc.map(|p| p.1))
+        let mut s = [Lanes::splat(0.0); N];
+        let mut c = [Lanes::splat(0.0); N];
+        for j in 0..N {
+            sin_cos_into(&x[j], &mut s[j], &mut c[j]);
+        }
+        (s, c)
     }
     /// The four lanes through `f64`'s batched kernel (`atan2_n`, the same bits as its
     /// `atan2` lane by lane).
@@ -194,6 +198,17 @@ impl Scalar for Lanes {
     fn compose(x: crate::Jet, _t: Self) -> Self {
         Lanes::splat(x.v)
     }
+}
+
+/// The sine and cosine of one angle's four lanes, `f64`'s `sin_cos_n` kernel, written in
+/// place and out of line. Through `array::map` each angle was such a call too (a `try_map`
+/// closure left out of line in the generated `inverse_dynamics_many`), its lanes copied in
+/// and out; inlined, or all angles in one call's loop, the caller's spills or an
+/// out-of-line kernel cost more (callgrind).
+#[inline(never)]
+fn sin_cos_into(x: &Lanes, s: &mut Lanes, c: &mut Lanes) {
+    let (sx, cx) = <f64 as Scalar>::sin_cos_n(x.0);
+    (*s, *c) = (Lanes(sx), Lanes(cx));
 }
 
 #[cfg(test)]
