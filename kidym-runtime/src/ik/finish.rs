@@ -218,8 +218,9 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
     const PER_TURN: f64 = 1.0 / TURN;
     let v = x.value();
     // within half a turn of the hint: no whole turn toward it (the rounding below gives
-    // +0, and the shift by +0 is kept, for its bits: −0 + 0 is +0)
-    let near_hint = (near - v).abs() * PER_TURN < 0.5;
+    // +0, and the shift by +0 is kept, for its bits: −0 + 0 is +0); only after the common
+    // case, which does not need it
+    let near_hint = || (near - v).abs() * PER_TURN < 0.5;
     if let Some((lo, hi)) = range {
         // the common case: a range narrower than a turn that already holds the angle
         if hi - lo < TURN && lo <= v && v <= hi {
@@ -227,7 +228,7 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
         }
         // a wider range that holds it: 0 lies between the turns that fit, so the clamp
         // keeps the hint's 0
-        if near_hint && lo <= v && v <= hi {
+        if near_hint() && lo <= v && v <= hi {
             return x.shifted(0.0);
         }
         let k_lo = ceil((lo - v) * PER_TURN);
@@ -237,7 +238,7 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
             return x.shifted(TURN * k);
         }
     }
-    if near_hint {
+    if near_hint() {
         return x.shifted(0.0);
     }
     x.shifted(TURN * round((near - v) * PER_TURN))
