@@ -421,6 +421,10 @@ impl Scalar for Jet {
             }
         })
     }
+    #[inline(always)]
+    fn within_rates(self, max: [f64; 2]) -> bool {
+        (self.d1.abs() <= max[0]) & (self.d2.abs() <= max[1])
+    }
     #[inline]
     fn compose(x: Jet, t: Self) -> Self {
         // x(t(τ)): x' = x_t t', x'' = x_tt t'² + x_t t''

@@ -98,6 +98,14 @@ pub trait Scalar:
     fn rates(self) -> [f64; 2] {
         [0.0; 2]
     }
+    /// Whether both [`Scalar::rates`] are at most `max`'s: `false` where a derivative is not
+    /// finite. The default compares `rates` itself; jets compare their derivatives' sizes
+    /// directly (a NaN or infinite one fails the comparison just as its infinite rate does),
+    /// which needs no select per derivative.
+    fn within_rates(self, max: [f64; 2]) -> bool {
+        let r = self.rates();
+        (r[0] <= max[0]) & (r[1] <= max[1])
+    }
     /// The number with its value moved by `c` and its derivatives kept.
     fn shifted(self, c: f64) -> Self {
         self + c

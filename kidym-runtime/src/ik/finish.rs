@@ -156,12 +156,13 @@ pub fn finish_checked<S: Scalar>(
     if !within {
         out_of_reach(solution, pose, reach_tolerance)?;
     }
-    // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
-    // culprit is looked for only when there is one.
+    // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free
+    // (`within_rates` is `!beyond_max_rate(rates)`, without the selects of jets' `rates`);
+    // the culprit is looked for only when there is one.
     let too_fast = solution
         .q
         .iter()
-        .fold(false, |any, x| any | beyond_max_rate(x.rates()));
+        .fold(false, |any, x| any | !x.within_rates(MAX_RATE));
     if too_fast {
         for i in 0..6 {
             let rates = solution.q[i].rates();
@@ -413,6 +414,41 @@ mod tests {
                     got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
                     "fit({x:e}, {r:?}, {near:e}) = {got:e}, not {want:e}"
                 );
+            }
+        }
+    }
+
+    /// A jet's `within_rates` against `beyond_max_rate` of its `rates`, which the search for
+    /// the culprit uses: the same verdict, NaN and infinite derivatives included.
+    #[test]
+    fn within_rates_is_not_beyond_max_rate() {
+        use crate::Jet;
+        let edges = [
+            0.0,
+            -0.0,
+            1e3,
+            -1e3,
+            1e5,
+            -1e5,
+            1e3 + 1e-9,
+            -1e5 - 1e-6,
+            5e4,
+            f64::MAX,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            f64::from_bits(1),
+        ];
+        for &d1 in &edges {
+            for &d2 in &edges {
+                let x = Jet::new(0.3, d1, d2);
+                assert_eq!(
+                    x.within_rates(MAX_RATE),
+                    !beyond_max_rate(x.rates()),
+                    "{d1:e} {d2:e}"
+                );
+                // f64 carries no rates: always within
+                assert!(0.3f64.within_rates(MAX_RATE));
             }
         }
     }
