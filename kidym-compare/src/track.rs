@@ -55,6 +55,11 @@ pub(super) struct Limits {
     hi: [f64; DOF],
     rate: [f64; DOF],
     drive: [f64; DOF],
+    /// The drive bounds with +∞ made `f64::MAX` (a NaN bound stays NaN), for the check of
+    /// a sample whose drive values are all within it ([`Track::step`]): a value within
+    /// these is finite as well, which then needs no test of its own (an infinite value is
+    /// within an infinite bound, but not within `f64::MAX`).
+    drive_capped: [f64; DOF],
 }
 
 impl Limits {
@@ -64,11 +69,18 @@ impl Limits {
         bounds: &[Option<f64>; DOF],
     ) -> Limits {
         let inf = f64::INFINITY;
+        let (lo, hi) = (
+            ranges.map(|r| r.map_or(-inf, |r| r.0)),
+            ranges.map(|r| r.map_or(inf, |r| r.1)),
+        );
+        let rate = max_rates.map(|r| r.unwrap_or(inf));
+        let drive = bounds.map(|b| b.unwrap_or(inf));
         Limits {
-            lo: ranges.map(|r| r.map_or(-inf, |r| r.0)),
-            hi: ranges.map(|r| r.map_or(inf, |r| r.1)),
-            rate: max_rates.map(|r| r.unwrap_or(inf)),
-            drive: bounds.map(|b| b.unwrap_or(inf)),
+            lo,
+            hi,
+            rate,
+            drive,
+            drive_capped: drive.map(|b| if b == inf { f64::MAX } else { b }),
         }
     }
 }
@@ -505,11 +517,10 @@ impl Track {
         branch: usize,
         m: &[f64; DOF],
     ) -> Result<(), Reason> {
-        // all finite and within their bounds (a missing bound is +∞, which ∞ does not
-        // exceed: hence the finiteness): one branch for the sample
-        let within = (0..DOF).fold(true, |ok, i| {
-            ok & m[i].is_finite() & (m[i].abs() <= cx.limits.drive[i])
-        });
+        // all finite and within their bounds, one branch for the sample: within the capped
+        // bounds (a missing bound is f64::MAX there, not +∞), a value is finite too
+        let cap = &cx.limits.drive_capped;
+        let within = (0..DOF).fold(true, |ok, i| ok & (m[i].abs() <= cap[i]));
         for (i, &value) in m.iter().enumerate().filter(|_| !within) {
             if !value.is_finite() {
                 return Err(Reason::NotFinite {
