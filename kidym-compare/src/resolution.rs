@@ -6,7 +6,7 @@
 //! joint 1 at ~280 rad/s within a few samples misses by 7 % of the absolute energy,
 //! where a resolved motion misses by ~1e-10).
 
-use crate::track::{Context, DOF};
+use crate::track::{Context, DOF, raised};
 use crate::{Measures, Reason};
 
 /// The largest balance residual, relative to the absolute energy `∫Σ|M_i q̇_i| dt`, that
@@ -58,10 +58,22 @@ impl Roughness {
                 }
             });
             let middle = if fourth { k - 2 } else { k - 1 };
-            let better_kind = fourth && !self.fourth;
-            for (i, d) in d.iter().enumerate() {
-                if (better_kind && i == 0) || (fourth == self.fourth && d.abs() > self.worst.0) {
-                    (self.worst, self.fourth) = ((d.abs(), middle, i), fourth);
+            if fourth && !self.fourth {
+                // the first fourth difference replaces the second ones, whatever its size
+                for (i, d) in d.iter().enumerate() {
+                    if i == 0 || d.abs() > self.worst.0 {
+                        (self.worst, self.fourth) = ((d.abs(), middle, i), fourth);
+                    }
+                }
+            } else {
+                // What the loop above leaves, without a branch per coordinate: the largest
+                // size if it exceeds the worst (a NaN difference is never larger), at the
+                // first coordinate that has it.
+                let largest = d.iter().fold(self.worst.0, |m, d| raised(m, d.abs()));
+                if largest > self.worst.0
+                    && let Some(i) = d.iter().position(|d| d.abs() == largest)
+                {
+                    self.worst = (largest, middle, i);
                 }
             }
         }
@@ -115,6 +127,64 @@ pub(crate) fn unresolved(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `observe` as it was, one comparison per coordinate: the model of the branch-free
+    /// update.
+    fn observe_in_full(r: &mut Roughness, k: usize, p: &[f64; DOF]) {
+        let s = r.seen;
+        if s >= 2 {
+            let fourth = s >= 4;
+            let (b1, b2) = (&r.last[(s + 3) % 4], &r.last[(s + 2) % 4]);
+            let (b3, b4) = (&r.last[(s + 1) % 4], &r.last[s % 4]);
+            let d: [f64; DOF] = core::array::from_fn(|i| {
+                if fourth {
+                    p[i] - 4.0 * b1[i] + 6.0 * b2[i] - 4.0 * b3[i] + b4[i]
+                } else {
+                    p[i] - 2.0 * b1[i] + b2[i]
+                }
+            });
+            let middle = if fourth { k - 2 } else { k - 1 };
+            let better_kind = fourth && !r.fourth;
+            for (i, d) in d.iter().enumerate() {
+                if (better_kind && i == 0) || (fourth == r.fourth && d.abs() > r.worst.0) {
+                    (r.worst, r.fourth) = ((d.abs(), middle, i), fourth);
+                }
+            }
+        }
+        r.last[s % 4] = *p;
+        r.seen += 1;
+    }
+
+    /// The branch-free update finds what the one comparison per coordinate found: the same
+    /// size, sample and coordinate, on ties (several coordinates sharing the largest size),
+    /// NaN and infinite powers too.
+    #[test]
+    fn the_update_keeps_the_first_largest() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for run in 0..400 {
+            let (mut a, mut b) = (Roughness::default(), Roughness::default());
+            for k in 0..60 {
+                let p: [f64; DOF] = core::array::from_fn(|_| match next() % 16 {
+                    // a handful of values, so that differences tie
+                    0..=7 => (next() % 4) as f64,
+                    8 => f64::NAN,
+                    9 if run % 3 == 0 => f64::INFINITY,
+                    _ => (next() % 1000) as f64 * 1e-3 - 0.5,
+                });
+                a.observe(k, &p);
+                observe_in_full(&mut b, k, &p);
+                assert_eq!(a.fourth, b.fourth, "run {run} sample {k}");
+                let (wa, wb) = (a.worst, b.worst);
+                assert_eq!((wa.0.to_bits(), wa.1, wa.2), (wb.0.to_bits(), wb.1, wb.2));
+            }
+        }
+    }
 
     #[test]
     fn the_roughest_stretch_is_found() {

@@ -165,7 +165,7 @@ fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
 /// values), in one `maxsd` — `f64::max` also covers a NaN `peak`, four instructions more,
 /// and this runs ~20 times per path and sample. A NaN `x` leaves the peak, as with `max`.
 #[inline(always)]
-fn raised(peak: f64, x: f64) -> f64 {
+pub(super) fn raised(peak: f64, x: f64) -> f64 {
     if x > peak { x } else { peak }
 }
 
