@@ -150,8 +150,9 @@ pub fn finish_checked<S: Scalar>(
 ) -> Result<[S; 6], IkError> {
     // the common case, every excess finite and within the tolerance, in one branch: the
     // checks one after the other only otherwise (they pass it alike)
+    // (finite: at most f64::MAX in size, which NaN is not; compared as numbers, not bits)
     let within = (solution.excess.iter()).fold(true, |ok, e| {
-        ok & e.value().is_finite() & (e.value() <= reach_tolerance)
+        ok & (e.value().abs() <= f64::MAX) & (e.value() <= reach_tolerance)
     });
     if !within {
         out_of_reach(solution, pose, reach_tolerance)?;
