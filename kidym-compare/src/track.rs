@@ -616,7 +616,9 @@ impl Track {
         self.prev_rate = *qd;
         self.prev_acc = *qdd;
         if k == 0 {
-            self.start = Some(*qv);
+            // from the copy just made: read from `qv`, it was loaded (and kept on the stack)
+            // at every sample
+            self.start = Some(self.prev);
         }
         Ok(())
     }
