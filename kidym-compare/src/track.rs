@@ -572,8 +572,11 @@ impl Track {
         for (peak, x) in s.peak_drive.iter_mut().zip(m) {
             *peak = raised(*peak, x.abs());
         }
-        for (peak, x) in s.peak_rate.iter_mut().zip(qd) {
-            *peak = raised(*peak, x.abs());
+        // the sizes first, as for the drives (raised by each rate's size in turn, the loop
+        // compiled to one scalar load, `andpd`, `maxsd` and store per coordinate)
+        let rates: [f64; DOF] = core::array::from_fn(|i| qd[i].abs());
+        for (peak, &x) in s.peak_rate.iter_mut().zip(&rates) {
+            *peak = raised(*peak, x);
         }
         if let Some(motors) = &cx.motors {
             for i in 0..DOF {
