@@ -415,19 +415,30 @@ impl Track {
     #[inline(always)]
     fn passes_all<const STEP: bool>(&self, cx: &Context, (qv, qd, qdd): Split) -> bool {
         let (l, h) = (&cx.limits, cx.h);
+        // one loop per check: each compiles to SSE2 pairs (in one loop, mixed scalar and
+        // packed code with shuffles)
         let mut ok = true;
         for i in 0..DOF {
-            let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
             // 0 unless some number is infinite or NaN
-            ok &= v * 0.0 + d1 * 0.0 + d2 * 0.0 == 0.0;
-            ok &= (l.lo[i] <= v) & (v <= l.hi[i]) & (d1.abs() <= l.rate[i]);
-            if STEP {
-                let (p, r, a) = (self.prev[i], self.prev_rate[i], self.prev_acc[i]);
-                let jump = (v - p - 0.5 * h * (d1 + r)).abs();
-                let kink = (d1 - r - 0.5 * h * (d2 + a)).abs();
+            ok &= qv[i] * 0.0 + qd[i] * 0.0 + qdd[i] * 0.0 == 0.0;
+        }
+        for i in 0..DOF {
+            ok &= (l.lo[i] <= qv[i]) & (qv[i] <= l.hi[i]);
+        }
+        for i in 0..DOF {
+            ok &= qd[i].abs() <= l.rate[i];
+        }
+        if STEP {
+            let (p, r, a) = (&self.prev, &self.prev_rate, &self.prev_acc);
+            for i in 0..DOF {
+                let jump = (qv[i] - p[i] - 0.5 * h * (qd[i] + r[i])).abs();
+                ok &= jump <= JUMP_TOLERANCE;
+            }
+            for i in 0..DOF {
+                let kink = (qd[i] - r[i] - 0.5 * h * (qdd[i] + a[i])).abs();
                 // the previous acceleration passed these checks: never NaN
-                let explained = h * raised(a.abs(), d2.abs());
-                ok &= (jump <= JUMP_TOLERANCE) & !((kink > explained) & (kink > KINK_TOLERANCE));
+                let explained = h * raised(a[i].abs(), qdd[i].abs());
+                ok &= !((kink > explained) & (kink > KINK_TOLERANCE));
             }
         }
         ok
