@@ -419,8 +419,10 @@ impl Track {
         // packed code with shuffles)
         let mut ok = true;
         for i in 0..DOF {
-            // 0 unless some number is infinite or NaN
-            ok &= qv[i] * 0.0 + qd[i] * 0.0 + qdd[i] * 0.0 == 0.0;
+            // 0 unless some number is infinite or NaN; from the second sample on, a value
+            // or rate that is not fails the step check below (its step is infinite or NaN)
+            let values = if STEP { 0.0 } else { qv[i] * 0.0 + qd[i] * 0.0 };
+            ok &= values + qdd[i] * 0.0 == 0.0;
         }
         for i in 0..DOF {
             ok &= (l.lo[i] <= qv[i]) & (qv[i] <= l.hi[i]);
