@@ -448,6 +448,9 @@ impl Track {
 
     /// The checks of sample `k`'s joints `q` (values, rates, accelerations: [`Split`])
     /// before the dynamics: finite, no jump, no kink, in range and within the rate limits.
+    /// Inlined into the pass, the detailed checks not (a call was ~30 instructions of the
+    /// ~200 of a sample that passes).
+    #[inline(always)]
     pub(super) fn check<M: ArmModel>(
         &self,
         model: &M,
@@ -462,6 +465,7 @@ impl Track {
     }
 
     /// [`Track::check`] one check after the other: which fails first, and by how much.
+    #[inline(never)]
     fn check_each<M: ArmModel>(
         &self,
         model: &M,
