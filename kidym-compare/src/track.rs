@@ -524,6 +524,7 @@ impl Track {
     /// [`Split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
     /// values `m`: the checks of the dynamics, and accumulation.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub(super) fn step<M: ArmModel>(
         &mut self,
         model: &M,
