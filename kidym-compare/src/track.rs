@@ -248,7 +248,9 @@ impl Track {
     /// toward it), and the branch it came from — or, where that turns joint 1 by more than
     /// a quarter turn, the shoulder twin's ([`Track::shoulder_twin`]); `q` means nothing
     /// after an error. (Written in place: a returned joint vector with its `Reason` is
-    /// ~200 bytes, moved twice, and then split.)
+    /// ~200 bytes, moved twice, and then split.) Inlined into the pass, as
+    /// [`Track::check`] and [`Track::step`] are.
+    #[inline(always)]
     pub(super) fn choose(
         &self,
         cx: &Context,
@@ -298,6 +300,7 @@ impl Track {
     }
 
     /// [`Track::choose`] between this branch and its wrist twin only.
+    #[inline(always)]
     fn choose_wrist(
         &self,
         cx: &Context,
@@ -313,6 +316,7 @@ impl Track {
             return Ok(self.branch);
         }
         let prev = &self.prev;
+        #[inline(always)]
         fn near<'a>(s: &'a Solution, prev: &[f64; DOF]) -> Option<(&'a [Jet; DOF], [f64; DOF])> {
             s.as_ref().ok().map(|s| (s, toward(s, prev)))
         }
