@@ -444,7 +444,9 @@ impl Track {
                 let kink = (qd[i] - r[i] - 0.5 * h * (qdd[i] + a[i])).abs();
                 // the previous acceleration passed these checks: never NaN
                 let explained = h * raised(a[i].abs(), qdd[i].abs());
-                ok &= !((kink > explained) & (kink > KINK_TOLERANCE));
+                // not (kink > explained and kink > KINK_TOLERANCE), for the finite numbers
+                // that `ok` holds for at the end: one comparison
+                ok &= kink <= raised(explained, KINK_TOLERANCE);
             }
         }
         ok
