@@ -428,11 +428,11 @@ impl Track {
             let values = if STEP { 0.0 } else { qv[i] * 0.0 + qd[i] * 0.0 };
             ok &= values + qdd[i] * 0.0 == 0.0;
         }
-        for i in 0..DOF {
-            ok &= (l.lo[i] <= qv[i]) & (qv[i] <= l.hi[i]);
+        for ((v, lo), hi) in qv.iter().zip(&l.lo).zip(&l.hi) {
+            ok &= (lo <= v) & (v <= hi);
         }
-        for i in 0..DOF {
-            ok &= qd[i].abs() <= l.rate[i];
+        for (d1, rate) in qd.iter().zip(&l.rate) {
+            ok &= d1.abs() <= *rate;
         }
         if STEP {
             let (p, r, a) = (&self.prev, &self.prev_rate, &self.prev_acc);
