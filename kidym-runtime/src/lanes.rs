@@ -151,7 +151,8 @@ impl Scalar for Lanes {
         let (s, c) = <f64 as Scalar>::sin_cos_n(self.0);
         (Lanes(s), Lanes(c))
     }
-    /// Each angle's four lanes through `f64`'s batched kernel ([`sin_cos_into`]).
+    /// Each angle's four lanes through `f64`'s batched kernel, one out-of-line call per
+    /// angle that writes its results in place.
     #[inline(always)]
     fn sin_cos_n<const N: usize>(x: [Self; N]) -> ([Self; N], [Self; N]) {
         let mut s = [Lanes::splat(0.0); N];
