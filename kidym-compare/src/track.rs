@@ -142,9 +142,10 @@ pub(super) struct Track {
 /// The values of `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`]
 /// of one candidate, without its search (`v + (u − v)` for the unwrapped `u`, the bits of
 /// `Jet::shifted` by `u − v`). Values only: the derivatives stay where they are, and only
-/// the chosen one of two candidates is assembled ([`place`]). Not inlined: on its own it
-/// compiles to pairs (SSE2), inlined into `Track::choose` to one value at a time.
-#[inline(never)]
+/// the chosen one of two candidates is assembled ([`place`]). Inlined, with `choose`, into
+/// the pass (callgrind: 1.4 M fewer instructions per spiral comparison than out of line;
+/// inlined into an out-of-line `choose` it had compiled to one value at a time).
+#[inline(always)]
 fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
     // gathered first, so that the arithmetic runs on pairs
     let v: [f64; DOF] = core::array::from_fn(|i| q[i].v);
