@@ -55,6 +55,11 @@ pub(super) struct Limits {
     hi: [f64; DOF],
     rate: [f64; DOF],
     drive: [f64; DOF],
+    /// The drive bounds with +∞ made `f64::MAX` (a NaN bound stays NaN), for the check of
+    /// a sample whose drive values are all within it ([`Track::step`]): a value within
+    /// these is finite as well, which then needs no test of its own (an infinite value is
+    /// within an infinite bound, but not within `f64::MAX`).
+    drive_capped: [f64; DOF],
 }
 
 impl Limits {
@@ -64,11 +69,18 @@ impl Limits {
         bounds: &[Option<f64>; DOF],
     ) -> Limits {
         let inf = f64::INFINITY;
+        let (lo, hi) = (
+            ranges.map(|r| r.map_or(-inf, |r| r.0)),
+            ranges.map(|r| r.map_or(inf, |r| r.1)),
+        );
+        let rate = max_rates.map(|r| r.unwrap_or(inf));
+        let drive = bounds.map(|b| b.unwrap_or(inf));
         Limits {
-            lo: ranges.map(|r| r.map_or(-inf, |r| r.0)),
-            hi: ranges.map(|r| r.map_or(inf, |r| r.1)),
-            rate: max_rates.map(|r| r.unwrap_or(inf)),
-            drive: bounds.map(|b| b.unwrap_or(inf)),
+            lo,
+            hi,
+            rate,
+            drive,
+            drive_capped: drive.map(|b| if b == inf { f64::MAX } else { b }),
         }
     }
 }
@@ -130,9 +142,10 @@ pub(super) struct Track {
 /// The values of `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`]
 /// of one candidate, without its search (`v + (u − v)` for the unwrapped `u`, the bits of
 /// `Jet::shifted` by `u − v`). Values only: the derivatives stay where they are, and only
-/// the chosen one of two candidates is assembled ([`place`]). Not inlined: on its own it
-/// compiles to pairs (SSE2), inlined into `Track::choose` to one value at a time.
-#[inline(never)]
+/// the chosen one of two candidates is assembled ([`place`]). Inlined, with `choose`, into
+/// the pass (callgrind: 1.4 M fewer instructions per spiral comparison than out of line;
+/// inlined into an out-of-line `choose` it had compiled to one value at a time).
+#[inline(always)]
 fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
     // gathered first, so that the arithmetic runs on pairs
     let v: [f64; DOF] = core::array::from_fn(|i| q[i].v);
@@ -153,7 +166,7 @@ fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
 /// values), in one `maxsd` — `f64::max` also covers a NaN `peak`, four instructions more,
 /// and this runs ~20 times per path and sample. A NaN `x` leaves the peak, as with `max`.
 #[inline(always)]
-fn raised(peak: f64, x: f64) -> f64 {
+pub(super) fn raised(peak: f64, x: f64) -> f64 {
     if x > peak { x } else { peak }
 }
 
@@ -236,7 +249,9 @@ impl Track {
     /// toward it), and the branch it came from — or, where that turns joint 1 by more than
     /// a quarter turn, the shoulder twin's ([`Track::shoulder_twin`]); `q` means nothing
     /// after an error. (Written in place: a returned joint vector with its `Reason` is
-    /// ~200 bytes, moved twice, and then split.)
+    /// ~200 bytes, moved twice, and then split.) Inlined into the pass, as
+    /// [`Track::check`] and [`Track::step`] are.
+    #[inline(always)]
     pub(super) fn choose(
         &self,
         cx: &Context,
@@ -286,6 +301,7 @@ impl Track {
     }
 
     /// [`Track::choose`] between this branch and its wrist twin only.
+    #[inline(always)]
     fn choose_wrist(
         &self,
         cx: &Context,
@@ -301,6 +317,7 @@ impl Track {
             return Ok(self.branch);
         }
         let prev = &self.prev;
+        #[inline(always)]
         fn near<'a>(s: &'a Solution, prev: &[f64; DOF]) -> Option<(&'a [Jet; DOF], [f64; DOF])> {
             s.as_ref().ok().map(|s| (s, toward(s, prev)))
         }
@@ -403,19 +420,34 @@ impl Track {
     #[inline(always)]
     fn passes_all<const STEP: bool>(&self, cx: &Context, (qv, qd, qdd): Split) -> bool {
         let (l, h) = (&cx.limits, cx.h);
+        // one loop per check: each compiles to SSE2 pairs (in one loop, mixed scalar and
+        // packed code with shuffles)
         let mut ok = true;
         for i in 0..DOF {
-            let (v, d1, d2) = (qv[i], qd[i], qdd[i]);
-            // 0 unless some number is infinite or NaN
-            ok &= v * 0.0 + d1 * 0.0 + d2 * 0.0 == 0.0;
-            ok &= (l.lo[i] <= v) & (v <= l.hi[i]) & (d1.abs() <= l.rate[i]);
-            if STEP {
-                let (p, r, a) = (self.prev[i], self.prev_rate[i], self.prev_acc[i]);
-                let jump = (v - p - 0.5 * h * (d1 + r)).abs();
-                let kink = (d1 - r - 0.5 * h * (d2 + a)).abs();
+            // 0 unless some number is infinite or NaN; from the second sample on, a value
+            // or rate that is not fails the step check below (its step is infinite or NaN)
+            let values = if STEP { 0.0 } else { qv[i] * 0.0 + qd[i] * 0.0 };
+            ok &= values + qdd[i] * 0.0 == 0.0;
+        }
+        for ((v, lo), hi) in qv.iter().zip(&l.lo).zip(&l.hi) {
+            ok &= (lo <= v) & (v <= hi);
+        }
+        for (d1, rate) in qd.iter().zip(&l.rate) {
+            ok &= d1.abs() <= *rate;
+        }
+        if STEP {
+            let (p, r, a) = (&self.prev, &self.prev_rate, &self.prev_acc);
+            for i in 0..DOF {
+                let jump = (qv[i] - p[i] - 0.5 * h * (qd[i] + r[i])).abs();
+                ok &= jump <= JUMP_TOLERANCE;
+            }
+            for i in 0..DOF {
+                let kink = (qd[i] - r[i] - 0.5 * h * (qdd[i] + a[i])).abs();
                 // the previous acceleration passed these checks: never NaN
-                let explained = h * raised(a.abs(), d2.abs());
-                ok &= (jump <= JUMP_TOLERANCE) & !((kink > explained) & (kink > KINK_TOLERANCE));
+                let explained = h * raised(a[i].abs(), qdd[i].abs());
+                // not (kink > explained and kink > KINK_TOLERANCE), for the finite numbers
+                // that `ok` holds for at the end: one comparison
+                ok &= kink <= raised(explained, KINK_TOLERANCE);
             }
         }
         ok
@@ -423,6 +455,9 @@ impl Track {
 
     /// The checks of sample `k`'s joints `q` (values, rates, accelerations: [`Split`])
     /// before the dynamics: finite, no jump, no kink, in range and within the rate limits.
+    /// Inlined into the pass, the detailed checks not (a call was ~30 instructions of the
+    /// ~200 of a sample that passes).
+    #[inline(always)]
     pub(super) fn check<M: ArmModel>(
         &self,
         model: &M,
@@ -437,6 +472,7 @@ impl Track {
     }
 
     /// [`Track::check`] one check after the other: which fails first, and by how much.
+    #[inline(never)]
     fn check_each<M: ArmModel>(
         &self,
         model: &M,
@@ -495,6 +531,7 @@ impl Track {
     /// [`Split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
     /// values `m`: the checks of the dynamics, and accumulation.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub(super) fn step<M: ArmModel>(
         &mut self,
         model: &M,
@@ -505,11 +542,10 @@ impl Track {
         branch: usize,
         m: &[f64; DOF],
     ) -> Result<(), Reason> {
-        // all finite and within their bounds (a missing bound is +∞, which ∞ does not
-        // exceed: hence the finiteness): one branch for the sample
-        let within = (0..DOF).fold(true, |ok, i| {
-            ok & m[i].is_finite() & (m[i].abs() <= cx.limits.drive[i])
-        });
+        // all finite and within their bounds, one branch for the sample: within the capped
+        // bounds (a missing bound is f64::MAX there, not +∞), a value is finite too
+        let cap = &cx.limits.drive_capped;
+        let within = (0..DOF).fold(true, |ok, i| ok & (m[i].abs() <= cap[i]));
         for (i, &value) in m.iter().enumerate().filter(|_| !within) {
             if !value.is_finite() {
                 return Err(Reason::NotFinite {
@@ -561,8 +597,11 @@ impl Track {
         for (peak, x) in s.peak_drive.iter_mut().zip(m) {
             *peak = raised(*peak, x.abs());
         }
-        for (peak, x) in s.peak_rate.iter_mut().zip(qd) {
-            *peak = raised(*peak, x.abs());
+        // the sizes first, as for the drives (raised by each rate's size in turn, the loop
+        // compiled to one scalar load, `andpd`, `maxsd` and store per coordinate)
+        let rates: [f64; DOF] = core::array::from_fn(|i| qd[i].abs());
+        for (peak, &x) in s.peak_rate.iter_mut().zip(&rates) {
+            *peak = raised(*peak, x);
         }
         if let Some(motors) = &cx.motors {
             for i in 0..DOF {
@@ -605,7 +644,9 @@ impl Track {
         self.prev_rate = *qd;
         self.prev_acc = *qdd;
         if k == 0 {
-            self.start = Some(*qv);
+            // from the copy just made: read from `qv`, it was loaded (and kept on the stack)
+            // at every sample
+            self.start = Some(self.prev);
         }
         Ok(())
     }

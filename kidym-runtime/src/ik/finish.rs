@@ -150,18 +150,20 @@ pub fn finish_checked<S: Scalar>(
 ) -> Result<[S; 6], IkError> {
     // the common case, every excess finite and within the tolerance, in one branch: the
     // checks one after the other only otherwise (they pass it alike)
+    // (finite: at most f64::MAX in size, which NaN is not; compared as numbers, not bits)
     let within = (solution.excess.iter()).fold(true, |ok, e| {
-        ok & e.value().is_finite() & (e.value() <= reach_tolerance)
+        ok & (e.value().abs() <= f64::MAX) & (e.value() <= reach_tolerance)
     });
     if !within {
         out_of_reach(solution, pose, reach_tolerance)?;
     }
-    // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free; the
-    // culprit is looked for only when there is one.
+    // One pass without early exits (`|`, not `||`) over the twelve rates, branch-free
+    // (`within_rates` is `!beyond_max_rate(rates)`, without the selects of jets' `rates`);
+    // the culprit is looked for only when there is one.
     let too_fast = solution
         .q
         .iter()
-        .fold(false, |any, x| any | beyond_max_rate(x.rates()));
+        .fold(false, |any, x| any | !x.within_rates(MAX_RATE));
     if too_fast {
         for i in 0..6 {
             let rates = solution.q[i].rates();
@@ -218,8 +220,9 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
     const PER_TURN: f64 = 1.0 / TURN;
     let v = x.value();
     // within half a turn of the hint: no whole turn toward it (the rounding below gives
-    // +0, and the shift by +0 is kept, for its bits: −0 + 0 is +0)
-    let near_hint = (near - v).abs() * PER_TURN < 0.5;
+    // +0, and the shift by +0 is kept, for its bits: −0 + 0 is +0); only after the common
+    // case, which does not need it
+    let near_hint = || (near - v).abs() * PER_TURN < 0.5;
     if let Some((lo, hi)) = range {
         // the common case: a range narrower than a turn that already holds the angle
         if hi - lo < TURN && lo <= v && v <= hi {
@@ -227,7 +230,7 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
         }
         // a wider range that holds it: 0 lies between the turns that fit, so the clamp
         // keeps the hint's 0
-        if near_hint && lo <= v && v <= hi {
+        if near_hint() && lo <= v && v <= hi {
             return x.shifted(0.0);
         }
         let k_lo = ceil((lo - v) * PER_TURN);
@@ -237,7 +240,7 @@ pub fn fit<S: Scalar>(x: S, range: Option<(f64, f64)>, near: f64) -> S {
             return x.shifted(TURN * k);
         }
     }
-    if near_hint {
+    if near_hint() {
         return x.shifted(0.0);
     }
     x.shifted(TURN * round((near - v) * PER_TURN))
@@ -412,6 +415,41 @@ mod tests {
                     got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
                     "fit({x:e}, {r:?}, {near:e}) = {got:e}, not {want:e}"
                 );
+            }
+        }
+    }
+
+    /// A jet's `within_rates` against `beyond_max_rate` of its `rates`, which the search for
+    /// the culprit uses: the same verdict, NaN and infinite derivatives included.
+    #[test]
+    fn within_rates_is_not_beyond_max_rate() {
+        use crate::Jet;
+        let edges = [
+            0.0,
+            -0.0,
+            1e3,
+            -1e3,
+            1e5,
+            -1e5,
+            1e3 + 1e-9,
+            -1e5 - 1e-6,
+            5e4,
+            f64::MAX,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            f64::from_bits(1),
+        ];
+        for &d1 in &edges {
+            for &d2 in &edges {
+                let x = Jet::new(0.3, d1, d2);
+                assert_eq!(
+                    x.within_rates(MAX_RATE),
+                    !beyond_max_rate(x.rates()),
+                    "{d1:e} {d2:e}"
+                );
+                // f64 carries no rates: always within
+                assert!(0.3f64.within_rates(MAX_RATE));
             }
         }
     }
