@@ -1,5 +1,12 @@
 //! One configuration followed along the motion: choosing its joints at each sample,
 //! the feasibility checks, and the running sums of its measures.
+//!
+//! `choose.rs` picks the branch and unwraps it toward the previous sample; `checks.rs`
+//! holds the joints against the limits (one straight-line pass; the checks one by one
+//! only where it fails).
+
+mod checks;
+mod choose;
 
 use crate::resolution::{self, Roughness};
 use crate::{Configuration, Crossing, Infeasibility, Measures, Reason, Samples};
@@ -139,28 +146,6 @@ pub(super) struct Track {
     pub(super) turns_tried: bool,
 }
 
-/// The values of `q` with each angle moved by whole turns toward `prev`: [`ik::nearest`]
-/// of one candidate, without its search (`v + (u − v)` for the unwrapped `u`, the bits of
-/// `Jet::shifted` by `u − v`). Values only: the derivatives stay where they are, and only
-/// the chosen one of two candidates is assembled ([`place`]). Inlined, with `choose`, into
-/// the pass (callgrind: 1.4 M fewer instructions per spiral comparison than out of line;
-/// inlined into an out-of-line `choose` it had compiled to one value at a time).
-#[inline(always)]
-fn toward(q: &[Jet; DOF], prev: &[f64; DOF]) -> [f64; DOF] {
-    // gathered first, so that the arithmetic runs on pairs
-    let v: [f64; DOF] = core::array::from_fn(|i| q[i].v);
-    core::array::from_fn(|i| v[i] + (ik::unwrap_near(v[i], prev[i]) - v[i]))
-}
-
-/// `q` set to `s` with the values `v` ([`toward`]).
-#[inline]
-fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
-    *q.0 = *v;
-    for (i, x) in s.iter().enumerate() {
-        (q.1[i], q.2[i]) = (x.d1, x.d2);
-    }
-}
-
 /// A peak raised to `x`: `peak.max(x)`, bit for bit, for a `peak` that is never NaN and
 /// never −0 (every caller's starts at 0 or is an absolute value, and takes only absolute
 /// values), in one `maxsd` — `f64::max` also covers a NaN `peak`, four instructions more,
@@ -168,13 +153,6 @@ fn place(q: &mut SplitMut, s: &[Jet; DOF], v: &[f64; DOF]) {
 #[inline(always)]
 pub(super) fn raised(peak: f64, x: f64) -> f64 {
     if x > peak { x } else { peak }
-}
-
-/// The largest joint distance between the values `v` and `prev` (`f64::max`'s result: the
-/// running maximum starts at 0 and is never NaN).
-#[inline]
-fn distance(v: &[f64; DOF], prev: &[f64; DOF]) -> f64 {
-    (0..DOF).fold(0.0, |d, i| raised(d, (v[i] - prev[i]).abs()))
 }
 
 impl Track {
@@ -243,290 +221,9 @@ impl Track {
             self.failed = Some(Infeasibility { time, reason });
         }
     }
+}
 
-    /// The joint vector of this sample, written to `q` (values, rates, accelerations): its
-    /// branch's solution or its twin's, whichever is nearer the previous sample (unwrapped
-    /// toward it), and the branch it came from — or, where that turns joint 1 by more than
-    /// a quarter turn, the shoulder twin's ([`Track::shoulder_twin`]); `q` means nothing
-    /// after an error. (Written in place: a returned joint vector with its `Reason` is
-    /// ~200 bytes, moved twice, and then split.) Inlined into the pass, as
-    /// [`Track::check`] and [`Track::step`] are.
-    #[inline(always)]
-    pub(super) fn choose(
-        &self,
-        cx: &Context,
-        k: usize,
-        out: &[Solution],
-        q: &mut SplitMut,
-    ) -> Result<usize, Reason> {
-        let b = self.choose_wrist(cx, k, out, q)?;
-        if k > 0
-            && (q.0[0] - self.prev[0]).abs() > SHOULDER_TURN
-            && let Some((s, tb)) = self.shoulder_twin(cx, out)
-        {
-            split_into(q, &s);
-            return Ok(tb);
-        }
-        Ok(b)
-    }
-
-    /// Where the wrist point crossed axis 1 of an arm without shoulder offset since the
-    /// previous sample, each configuration's joint 1 turns by a half turn (its arm plane
-    /// must hold the wrist point on the reach's side), and the path — joint 1 standing
-    /// still, the wrist point passing from in front of link 1 to behind it — continues in
-    /// the other shoulder configuration (its elbow name may change too, as the names are
-    /// relative to the reach). That branch is found as the one, other than this branch and
-    /// its wrist twin, whose solution the previous sample's rates explain
-    /// (within [`JUMP_TOLERANCE`]), best.
-    pub(super) fn shoulder_twin(
-        &self,
-        cx: &Context,
-        out: &[Solution],
-    ) -> Option<([Jet; DOF], usize)> {
-        let twin = cx.twins[self.branch];
-        let mut best: Option<([Jet; DOF], usize, f64)> = None;
-        for (b, s) in out.iter().enumerate() {
-            if b == self.branch || Some(b) == twin {
-                continue;
-            }
-            let Some(q) = s.ok().and_then(|s| ik::nearest(&self.prev, [s])) else {
-                continue;
-            };
-            let by = self.unexplained(cx, &q).1;
-            if by <= JUMP_TOLERANCE && best.as_ref().is_none_or(|x| by < x.2) {
-                best = Some((q, b, by));
-            }
-        }
-        best.map(|(q, b, _)| (q, b))
-    }
-
-    /// [`Track::choose`] between this branch and its wrist twin only.
-    #[inline(always)]
-    fn choose_wrist(
-        &self,
-        cx: &Context,
-        k: usize,
-        out: &[Solution],
-        q: &mut SplitMut,
-    ) -> Result<usize, Reason> {
-        // by reference: a solution is 152 bytes, and this runs for every path at every sample
-        let own = &out[self.branch];
-        if k == 0 {
-            let s = own.as_ref().map_err(|e| Reason::Ik(*e))?;
-            split_into(q, s);
-            return Ok(self.branch);
-        }
-        let prev = &self.prev;
-        #[inline(always)]
-        fn near<'a>(s: &'a Solution, prev: &[f64; DOF]) -> Option<(&'a [Jet; DOF], [f64; DOF])> {
-            s.as_ref().ok().map(|s| (s, toward(s, prev)))
-        }
-        let twin = cx.twins[self.branch].and_then(|b| near(&out[b], prev).map(|s| (s, b)));
-        match (near(own, prev), twin, own) {
-            (Some((sa, a)), Some(((sb, b), tb)), _) => {
-                let (da, db) = (distance(&a, prev), distance(&b, prev));
-                if (a[4] - b[4]).abs() < 1e-9 {
-                    // Exactly on the wrist singularity both branches have the middle wrist
-                    // angle of the alignment; its rate there is one-sided, +ψ̇ in one branch
-                    // and −ψ̇ in the other. The path goes on in the branch whose rate
-                    // continues its own (the values of the free wrist angles are this
-                    // branch's, kept by its hint).
-                    let r = self.prev_rate[4];
-                    place(q, sa, &a);
-                    let (a4, b4) = (&sa[4], &sb[4]);
-                    if (b4.d1 - a4.d1).abs() > 1e-9 && (b4.d1 - r).abs() < (a4.d1 - r).abs() {
-                        (q.1[4], q.2[4]) = (b4.d1, b4.d2);
-                        return Ok(tb);
-                    }
-                    return Ok(self.branch);
-                }
-                if db < da {
-                    place(q, sb, &b);
-                    Ok(tb)
-                } else {
-                    place(q, sa, &a);
-                    Ok(self.branch)
-                }
-            }
-            (Some((sa, a)), _, _) => {
-                place(q, sa, &a);
-                Ok(self.branch)
-            }
-            // the own branch fails: the twin only if the path continues into it
-            (None, Some(((sb, b), tb)), Err(e)) => {
-                place(q, sb, &b);
-                if self.unexplained(cx, &joined((q.0, q.1, q.2))).1 > JUMP_TOLERANCE {
-                    Err(Reason::Ik(*e))
-                } else {
-                    Ok(tb)
-                }
-            }
-            (None, _, Err(e)) => Err(Reason::Ik(*e)),
-            (None, _, Ok(_)) => Err(Reason::NotFinite {
-                quantity: "joint vector".to_string(),
-            }),
-        }
-    }
-
-    /// The coordinate whose step from the previous sample its rates explain least, and that
-    /// unexplained step.
-    #[inline]
-    fn unexplained(&self, cx: &Context, q: &[Jet; DOF]) -> (usize, f64) {
-        let mut worst = (0, 0.0);
-        for (i, ((x, p), r)) in q.iter().zip(&self.prev).zip(&self.prev_rate).enumerate() {
-            let d = (x.v - p - 0.5 * cx.h * (x.d1 + r)).abs();
-            if d > worst.1 {
-                worst = (i, d);
-            }
-        }
-        worst
-    }
-
-    /// The coordinate whose rate change from the previous sample its accelerations explain
-    /// least, that unexplained change, and the change the accelerations account for.
-    #[inline]
-    fn unexplained_rate(&self, cx: &Context, q: &[Jet; DOF]) -> (usize, f64, f64) {
-        let mut worst = (0, 0.0, 0.0);
-        for (i, ((x, &r), &a)) in q
-            .iter()
-            .zip(&self.prev_rate)
-            .zip(&self.prev_acc)
-            .enumerate()
-        {
-            let d = (x.d1 - r - 0.5 * cx.h * (x.d2 + a)).abs();
-            let explained = cx.h * x.d2.abs().max(a.abs());
-            if d > explained && d > worst.1 {
-                worst = (i, d, explained);
-            }
-        }
-        worst
-    }
-
-    /// Whether sample `k`'s joints, as values, rates and accelerations ([`Split`]), pass
-    /// every check of [`Track::check`]: all of them at once, without a branch per
-    /// coordinate (`false` may also mean a limit is NaN, which `check` itself then judges).
-    /// On the split arrays, two coordinates go in one SSE2 instruction.
-    #[inline]
-    fn passes(&self, cx: &Context, k: usize, q: Split) -> bool {
-        if k > 0 {
-            self.passes_all::<true>(cx, q)
-        } else {
-            self.passes_all::<false>(cx, q)
-        }
-    }
-
-    /// [`Track::passes`] with the checks against the previous sample (`STEP`) or without
-    /// them (the first sample): one loop either way.
-    #[inline(always)]
-    fn passes_all<const STEP: bool>(&self, cx: &Context, (qv, qd, qdd): Split) -> bool {
-        let (l, h) = (&cx.limits, cx.h);
-        // one loop per check: each compiles to SSE2 pairs (in one loop, mixed scalar and
-        // packed code with shuffles)
-        let mut ok = true;
-        for i in 0..DOF {
-            // 0 unless some number is infinite or NaN; from the second sample on, a value
-            // or rate that is not fails the step check below (its step is infinite or NaN)
-            let values = if STEP { 0.0 } else { qv[i] * 0.0 + qd[i] * 0.0 };
-            ok &= values + qdd[i] * 0.0 == 0.0;
-        }
-        for ((v, lo), hi) in qv.iter().zip(&l.lo).zip(&l.hi) {
-            ok &= (lo <= v) & (v <= hi);
-        }
-        for (d1, rate) in qd.iter().zip(&l.rate) {
-            ok &= d1.abs() <= *rate;
-        }
-        if STEP {
-            let (p, r, a) = (&self.prev, &self.prev_rate, &self.prev_acc);
-            for i in 0..DOF {
-                let jump = (qv[i] - p[i] - 0.5 * h * (qd[i] + r[i])).abs();
-                ok &= jump <= JUMP_TOLERANCE;
-            }
-            for i in 0..DOF {
-                let kink = (qd[i] - r[i] - 0.5 * h * (qdd[i] + a[i])).abs();
-                // the previous acceleration passed these checks: never NaN
-                let explained = h * raised(a[i].abs(), qdd[i].abs());
-                // not (kink > explained and kink > KINK_TOLERANCE), for the finite numbers
-                // that `ok` holds for at the end: one comparison
-                ok &= kink <= raised(explained, KINK_TOLERANCE);
-            }
-        }
-        ok
-    }
-
-    /// The checks of sample `k`'s joints `q` (values, rates, accelerations: [`Split`])
-    /// before the dynamics: finite, no jump, no kink, in range and within the rate limits.
-    /// Inlined into the pass, the detailed checks not (a call was ~30 instructions of the
-    /// ~200 of a sample that passes).
-    #[inline(always)]
-    pub(super) fn check<M: ArmModel>(
-        &self,
-        model: &M,
-        cx: &Context,
-        k: usize,
-        q: Split,
-    ) -> Result<(), Reason> {
-        if self.passes(cx, k, q) {
-            return Ok(());
-        }
-        self.check_each(model, cx, k, &joined(q))
-    }
-
-    /// [`Track::check`] one check after the other: which fails first, and by how much.
-    #[inline(never)]
-    fn check_each<M: ArmModel>(
-        &self,
-        model: &M,
-        cx: &Context,
-        k: usize,
-        q: &[Jet; DOF],
-    ) -> Result<(), Reason> {
-        let name = |i: usize| model.coordinate_name(i).to_string();
-        if let Some(i) = q.iter().position(|x| !x.is_finite()) {
-            return Err(Reason::NotFinite {
-                quantity: format!("joint value, rate or acceleration of {}", name(i)),
-            });
-        }
-        if k > 0 {
-            let (i, by) = self.unexplained(cx, q);
-            if by > JUMP_TOLERANCE {
-                return Err(Reason::Jump {
-                    coordinate: name(i),
-                    by,
-                });
-            }
-            let (i, by, _) = self.unexplained_rate(cx, q);
-            if by > KINK_TOLERANCE {
-                return Err(Reason::Kink {
-                    coordinate: name(i),
-                    change: q[i].d1 - self.prev_rate[i],
-                    by,
-                });
-            }
-        }
-        // the joints are finite here: an absent limit (±∞) never fails
-        let l = &cx.limits;
-        for (i, x) in q.iter().enumerate() {
-            let (value, rate) = (x.v, x.d1);
-            let (lo, hi) = (l.lo[i], l.hi[i]);
-            if !(lo <= value && value <= hi) {
-                return Err(Reason::Range {
-                    coordinate: name(i),
-                    value,
-                    range: (lo, hi),
-                });
-            }
-            let limit = l.rate[i];
-            if rate.abs() > limit {
-                return Err(Reason::Rate {
-                    coordinate: name(i),
-                    rate,
-                    limit,
-                });
-            }
-        }
-        Ok(())
-    }
-
+impl Track {
     /// Sample `k` at time `t`, the joints `(qv, qd, qdd)` (values, rates, accelerations:
     /// [`Split`]) in IK branch `branch`, which passed [`Track::check`], and their drive
     /// values `m`: the checks of the dynamics, and accumulation.
@@ -715,5 +412,4 @@ impl Track {
 }
 
 #[cfg(test)]
-#[path = "track_tests.rs"]
 mod tests;
