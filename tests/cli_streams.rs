@@ -132,3 +132,25 @@ fn a_line_less_input_is_an_error_in_bounded_memory() {
         );
     }
 }
+
+/// A model or URDF path to an endless file (`/dev/zero`): an error after 256 MiB, not a read
+/// that took 24 GB before the system killed it (`kidym check`, `kidym import`). Run under a
+/// 1 GB address-space limit.
+#[cfg(unix)]
+#[test]
+fn an_endless_model_or_urdf_file_is_an_error_in_bounded_memory() {
+    for (command, what) in [("check", "model file"), ("import", "URDF file")] {
+        let script = format!("ulimit -v 1000000; exec \"$0\" {command} /dev/zero");
+        let o = Command::new("sh")
+            .args(["-c", &script, env!("CARGO_BIN_EXE_kidym")])
+            .output()
+            .expect("sh runs");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{command}: {err}");
+        assert!(
+            err.contains(&format!("cannot read {what} `/dev/zero`"))
+                && err.contains("more than 256 MiB"),
+            "{command}: {err}"
+        );
+    }
+}

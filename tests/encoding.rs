@@ -42,3 +42,26 @@ fn kidym_check_reports_the_byte() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("byte 0xE9 at line 2, column 21"), "{err}");
 }
+
+#[test]
+fn kidym_import_locates_a_latin1_byte_in_a_urdf() {
+    let path = std::env::temp_dir().join(format!("kidym-latin1-{}.urdf", std::process::id()));
+    std::fs::write(
+        &path,
+        b"<robot name=\"caf\xe9\">\n  <link name=\"a\"/>\n</robot>\n",
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args(["import", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    // it said only "stream did not contain valid UTF-8", with no place
+    assert!(
+        err.contains("the URDF file is not UTF-8: byte 0xE9 at line 1, column 17")
+            && err.contains(":1:17"),
+        "{err}"
+    );
+}

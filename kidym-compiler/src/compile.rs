@@ -90,9 +90,27 @@ pub fn compile_bytes_in(
     }
 }
 
-/// The diagnostic for a file that is not UTF-8, located on the lossily decoded text (the
-/// bytes before the first bad one are the same there, so the offset is too).
+/// The diagnostic for a model file that is not UTF-8.
 fn not_utf8(file: &str, bytes: &[u8], e: &std::str::Utf8Error) -> Diagnostics {
+    not_utf8_text(
+        "model file",
+        file,
+        bytes,
+        e,
+        "TOML files must be UTF-8: save the file as UTF-8 (for a Latin-1 file: `iconv -f latin1 -t utf-8 in.toml > out.toml`), or replace the character",
+    )
+}
+
+/// The diagnostic for a `what` (`model file`, `URDF file`) that is not UTF-8, located on
+/// the lossily decoded text (the bytes before the first bad one are the same there, so the
+/// offset is too).
+pub(crate) fn not_utf8_text(
+    what: &str,
+    file: &str,
+    bytes: &[u8],
+    e: &std::str::Utf8Error,
+    help: &str,
+) -> Diagnostics {
     let at = e.valid_up_to();
     let text = String::from_utf8_lossy(bytes).into_owned();
     let len = e.error_len().unwrap_or(bytes.len() - at);
@@ -103,20 +121,20 @@ fn not_utf8(file: &str, bytes: &[u8], e: &std::str::Utf8Error) -> Diagnostics {
     let (line, col) = model::line_col(&text, at);
     let d = Diagnostic::new(
         format!(
-            "the model file is not UTF-8: byte {} at line {line}, column {col} is not valid UTF-8 text",
+            "the {what} is not UTF-8: byte {} at line {line}, column {col} is not valid UTF-8 text",
             shown.join(" ")
         ),
         at..at + '\u{FFFD}'.len_utf8(),
     )
     .label("not UTF-8 (shown as \u{FFFD})")
-    .help("TOML files must be UTF-8: save the file as UTF-8 (for a Latin-1 file: `iconv -f latin1 -t utf-8 in.toml > out.toml`), or replace the character");
+    .help(help);
     Diagnostics::new(file, &text, vec![d])
 }
 
 /// Reads and compiles a model file.
 pub fn compile_file(path: &std::path::Path) -> Result<Compiled, Diagnostics> {
     let name = path.display().to_string();
-    match std::fs::read(path) {
+    match crate::input::read_file(path) {
         Ok(bytes) => compile_bytes(&name, &bytes),
         Err(e) => Err(Diagnostics::new(
             &name,

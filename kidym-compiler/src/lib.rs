@@ -30,6 +30,7 @@ pub mod eval;
 pub mod geom;
 pub mod ids;
 pub mod ik;
+pub mod input;
 pub mod mech;
 pub mod model;
 pub mod motion;

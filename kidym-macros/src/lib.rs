@@ -35,7 +35,7 @@ pub fn model(input: TokenStream) -> TokenStream {
     // rebuilds the crate when one changes; those paths must be absolute (a relative one
     // would be taken relative to the calling source file).
     let path = std::path::absolute(&path).unwrap_or(path);
-    let bytes = match std::fs::read(&path) {
+    let bytes = match kidym_compiler::input::read_file(&path) {
         Ok(b) => b,
         Err(e) => {
             let msg = format!(

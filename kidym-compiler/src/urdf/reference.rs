@@ -202,8 +202,8 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
         );
     }
     let path = dir.join(rel.get_ref());
-    let text = match std::fs::read_to_string(&path) {
-        Ok(t) => t,
+    let bytes = match crate::input::read_file(&path) {
+        Ok(b) => b,
         Err(e) => {
             return fail(
                 Diagnostic::new(format!("cannot read `{}`: {e}", path.display()), rel.span())
@@ -212,7 +212,20 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
             );
         }
     };
-    let mapped = import(&path.display().to_string(), &text, &Options::default())?;
+    let urdf_name = path.display().to_string();
+    let text = match std::str::from_utf8(&bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            return Err(crate::compile::not_utf8_text(
+                "URDF file",
+                &urdf_name,
+                &bytes,
+                &e,
+                "a URDF is read as UTF-8: save the file as UTF-8, or replace the character",
+            ));
+        }
+    };
+    let mapped = import(&urdf_name, text, &Options::default())?;
     // the coordinates, right after the `[model]` header line
     let header = source
         .match_indices("[model]")
@@ -267,7 +280,7 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
         urdf: path,
         inserted,
         own: source.len() + usize::from(at == source.len() && !source.ends_with('\n')),
-        urdf_text: text,
+        urdf_text: text.to_string(),
         bodies,
         sources: mapped.sources,
     }))
