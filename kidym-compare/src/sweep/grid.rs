@@ -26,14 +26,21 @@ impl Axis {
     }
 
     /// Value `k` (`k < count`): `from + k (to − from) / (count − 1)`, exactly `to` at the
-    /// last.
+    /// last; always finite (where `to − from` overflows, as for `-1e308:1e308`, the
+    /// weighted mean `from (1 − s) + to s` instead).
     pub fn value(&self, k: usize) -> f64 {
         if self.count <= 1 || k == 0 {
             self.from
         } else if k + 1 == self.count {
             self.to
         } else {
-            self.from + (self.to - self.from) * (k as f64 / (self.count - 1) as f64)
+            let s = k as f64 / (self.count - 1) as f64;
+            let span = self.to - self.from;
+            if span.is_finite() {
+                self.from + span * s
+            } else {
+                self.from * (1.0 - s) + self.to * s
+            }
         }
     }
 }
@@ -99,6 +106,11 @@ impl Grid {
                 part: part.to_string(),
                 why,
             };
+            if part.is_empty() {
+                return Err(err(
+                    "an empty axis (a comma too many?): expected `name=A:B:N` or `name=V`".into(),
+                ));
+            }
             let (name, value) = part
                 .split_once('=')
                 .ok_or_else(|| err("expected `name=A:B:N` or `name=V`".into()))?;
@@ -106,8 +118,13 @@ impl Grid {
                 .iter()
                 .position(|n| *n == name.trim())
                 .ok_or_else(|| {
+                    let case = NAMES
+                        .iter()
+                        .find(|n| n.eq_ignore_ascii_case(name.trim()))
+                        .map(|n| format!(" (did you mean `{n}`? the names are lower case)"))
+                        .unwrap_or_default();
                     err(format!(
-                        "unknown axis `{}`; the axes are x, y, z, yaw",
+                        "unknown axis `{}`; the axes are x, y, z, yaw{case}",
                         name.trim()
                     ))
                 })?;
@@ -125,17 +142,22 @@ impl Grid {
             let axis = match fields[..] {
                 [v] => Axis::fixed(number(v)?),
                 [a, b, n] => {
-                    let count = n
-                        .trim()
-                        .parse::<usize>()
-                        .ok()
-                        .filter(|&c| c >= 1)
-                        .ok_or_else(|| {
-                            err(format!(
-                                "the count `{}` must be a whole number, at least 1",
-                                n.trim()
-                            ))
-                        })?;
+                    let n = n.trim();
+                    let whole = !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit());
+                    let count = match n.parse::<usize>() {
+                        Ok(c) if c >= 1 => c,
+                        // all digits but beyond usize: too many, not "not a whole number"
+                        Err(_) if whole => {
+                            return Err(err(format!(
+                                "the count `{n}` is too large: a sweep takes at most {MAX_CELLS} placements"
+                            )));
+                        }
+                        _ => {
+                            return Err(err(format!(
+                                "the count `{n}` must be a whole number, at least 1"
+                            )));
+                        }
+                    };
                     let (from, to) = (number(a)?, number(b)?);
                     if count == 1 && from != to {
                         return Err(err("one value from A to B: give A = B, or `name=V`".into()));
@@ -215,6 +237,22 @@ mod tests {
     }
 
     #[test]
+    fn values_stay_finite_where_the_span_overflows() {
+        // `to - from` is infinite here: the middle values were `inf` in the sweep's CSV
+        let a = Grid::parse("x=-1.7e308:1.7e308:5").unwrap().x;
+        let v: Vec<f64> = (0..5).map(|k| a.value(k)).collect();
+        for (got, want) in v.iter().zip([-1.7e308, -8.5e307, 0.0, 8.5e307, 1.7e308]) {
+            assert!(
+                got.is_finite() && (got - want).abs() <= 1e-15 * want.abs(),
+                "{v:?}"
+            );
+        }
+        // an ordinary span keeps its values
+        let b = Grid::parse("x=-1:1:3").unwrap().x;
+        assert_eq!([b.value(0), b.value(1), b.value(2)], [-1.0, 0.0, 1.0]);
+    }
+
+    #[test]
     fn says_what_is_wrong() {
         for (text, says) in [
             ("x=0:1", "expected `name=A:B:N`"),
@@ -225,6 +263,9 @@ mod tests {
             ("x=0:1:1", "give A = B"),
             ("x", "expected"),
             ("x=0:1:1000,y=0:1:1000,z=0:1:2", "at most"),
+            ("x=0:1:18446744073709551616", "is too large"),
+            ("x=0:1:2,", "an empty axis"),
+            ("X=0", "did you mean `x`?"),
         ] {
             let e = Grid::parse(text).unwrap_err().to_string();
             assert!(e.contains(says), "{text}: {e}");
