@@ -80,3 +80,80 @@ fn dynamics_names_the_physical_line_too() {
     let err = states_error("dynamics", "dyn.csv", text);
     assert!(err.contains("line 4, column `q6_a`"), "{err}");
 }
+
+#[test]
+fn an_empty_file_says_it_is_empty_and_which_header_it_needs() {
+    // it said "lacks the columns … its header is: " with nothing after the colon
+    let err = states_error("fk", "empty.csv", b"");
+    assert!(
+        err.contains("`states.csv` is empty: the first line must be a header naming the columns (q1,q2,q3,q4,q5,q6)"),
+        "{err}"
+    );
+    insta::assert_snapshot!("csv_empty_file", err);
+}
+
+#[test]
+fn a_cell_that_is_not_utf8_names_line_and_column() {
+    // it gave the csv crate's "record 1 (line 2, field: 2, byte: 18): invalid utf-8: …",
+    // counting fields from 0 and naming no column
+    let err = states_error("fk", "latin1.csv", b"q1,q2,q3,q4,q5,q6\n\n0,0,\xe9,0,0,0\n");
+    assert!(
+        err.contains("`states.csv` line 3, column `q3` (field 3): the cell is not valid UTF-8"),
+        "{err}"
+    );
+    assert!(err.contains("iconv -f latin1"), "{err}");
+    insta::assert_snapshot!("csv_cell_not_utf8", err);
+    // a UTF-16 file fails in its header
+    let err = states_error("fk", "utf16.csv", b"\xff\xfeq\x001\x00\n\x00");
+    assert!(
+        err.contains("line 1 (field 1 of the header): the header is not valid UTF-8"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_unclosed_quote_is_suspected() {
+    let err = states_error(
+        "fk",
+        "quote.csv",
+        b"q1,q2,q3,q4,q5,q6\n0,0,\"0,0,0,0\n0,0,0,0,0,0\n",
+    );
+    // the quote opened on line 2 takes the rest of the file: the reader fails at its end
+    assert!(err.contains("line 3: the row has 3 fields"), "{err}");
+    assert!(
+        err.contains("field 3 runs over several lines, up to this one: is a closing `\"` missing?"),
+        "{err}"
+    );
+}
+
+#[test]
+fn invisible_characters_are_shown_escaped() {
+    // a byte-order mark at the start of a row showed as `﻿0` (looks like `0`)
+    let err = states_error(
+        "fk",
+        "bom.csv",
+        "q1,q2,q3,q4,q5,q6\n\u{feff}0,0,0,0,0,0\n".as_bytes(),
+    );
+    assert!(err.contains(r"`\u{feff}0` is not a finite number"), "{err}");
+    // a zero-width space in a header name
+    let err = states_error(
+        "fk",
+        "zw.csv",
+        "q1\u{200b},q2,q3,q4,q5,q6\n0,0,0,0,0,0\n".as_bytes(),
+    );
+    assert!(err.contains(r"its header is: q1\u{200b},q2"), "{err}");
+}
+
+#[test]
+fn a_result_that_overflows_names_the_file_and_the_columns() {
+    // it said "the state on line 2 gives a non-finite result: [NaN, NaN, …]", no file
+    let text = b"q1,q2,q3,q4,q5,q6,q1_v,q2_v,q3_v,q4_v,q5_v,q6_v,q1_a,q2_a,q3_a,q4_a,q5_a,q6_a\n0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,1e308,1e308,0,0,0,0,0,0,0,0,0,0\n";
+    let err = states_error("dynamics", "overflow.csv", text);
+    assert!(
+        err.contains(
+            "`states.csv` line 3: the state gives a result that is not finite: `M1` = NaN"
+        ),
+        "{err}"
+    );
+    insta::assert_snapshot!("csv_result_not_finite", err);
+}

@@ -11,13 +11,19 @@ use std::path::Path;
 pub fn shown_cell(cell: &str) -> String {
     cell.chars()
         .map(|c| {
-            if c.is_control() {
+            if c.is_control() || invisible(c) {
                 c.escape_default().to_string()
             } else {
                 c.to_string()
             }
         })
         .collect()
+}
+
+/// Characters that show as nothing (a byte-order mark at the start of a row, zero-width
+/// spaces, direction marks): `﻿0` looks like `0`, `\u{feff}0` does not.
+fn invisible(c: char) -> bool {
+    matches!(c, '\u{ad}' | '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2060}'..='\u{2064}' | '\u{feff}')
 }
 
 /// The hint for columns missing only by case (`Q1` for `q1`), if any.
@@ -36,6 +42,9 @@ fn case_hint(missing: &[&str], header: &[String]) -> Option<String> {
         )
     })
 }
+
+/// How to mend a CSV file that is not UTF-8.
+pub const UTF8_HELP: &str = "CSV files are read as UTF-8: save the file as UTF-8 (for a Latin-1 file: `iconv -f latin1 -t utf-8 in.csv > out.csv`; for UTF-16, `-f utf-16`)";
 
 const STATES_HELP: &str = "give one column per coordinate named after it, and <name>_v, <name>_a for rates and accelerations";
 
@@ -64,10 +73,31 @@ impl Rows {
                 let what = match e.kind() {
                     csv::ErrorKind::UnequalLengths {
                         expected_len, len, ..
-                    } => format!(
-                        "the row has {len} field{} but the header has {expected_len}",
-                        if *len == 1 { "" } else { "s" }
-                    ),
+                    } => {
+                        // a quote never closed swallows the rest of the file into one field
+                        let open_quote = self
+                            .record
+                            .iter()
+                            .position(|f| f.contains('\n'))
+                            .map(|k| format!("\n  = note: field {} runs over several lines, up to this one: is a closing `\"` missing?", k + 1))
+                            .unwrap_or_default();
+                        format!(
+                            "the row has {len} field{} but the header has {expected_len}{open_quote}",
+                            if *len == 1 { "" } else { "s" }
+                        )
+                    }
+                    csv::ErrorKind::Utf8 { err, .. } => {
+                        let column = self
+                            .table
+                            .header
+                            .get(err.field())
+                            .map(|h| format!(", column `{}`", shown_cell(h)))
+                            .unwrap_or_default();
+                        return Some(Err(Failure(format!(
+                            "error: `{file}` line {last}{column} (field {}): the cell is not valid UTF-8 text\n  = help: {UTF8_HELP}",
+                            err.field() + 1
+                        ))));
+                    }
                     _ => e.to_string(),
                 };
                 return Some(Err(Failure(format!("error: `{file}` line {last}: {what}"))));
@@ -127,6 +157,12 @@ pub fn read_columns(table: Table, columns: &[String], help: &str) -> Result<Rows
             (None, _) => missing.push(c.as_str()),
         }
     }
+    if header.iter().all(|h| h.is_empty()) {
+        return Err(Failure(format!(
+            "error: `{file}` is empty: the first line must be a header naming the columns ({})\n  = help: {help}",
+            shown_header(columns)
+        )));
+    }
     if !missing.is_empty() {
         let case = case_hint(&missing, header).unwrap_or_default();
         return Err(Failure(format!(
@@ -184,16 +220,37 @@ pub fn number(v: f64) -> String {
     format!("{:?}", v + 0.0) // `+ 0.0` prints −0 as 0
 }
 
-/// Rejects non-finite results (a state outside the model's domain), naming the line.
-fn finite(values: &[f64], line: u64) -> Result<(), Failure> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(Failure(format!(
-            "error: the state on line {line} gives a non-finite result: {values:?}"
-        )))
+/// Rejects non-finite results (a state beyond f64 or outside the model's domain), naming
+/// the file, the line and the output columns that are not finite.
+fn finite(values: &[f64], columns: &[String], rows: &Rows) -> Result<(), Failure> {
+    let bad: Vec<String> = values
+        .iter()
+        .zip(columns)
+        .filter(|(v, _)| !v.is_finite())
+        .map(|(v, c)| format!("`{c}` = {v}"))
+        .collect();
+    if bad.is_empty() {
+        return Ok(());
     }
+    let shown = if bad.len() > 8 {
+        format!(
+            "{}, … ({} of {})",
+            bad[..8].join(", "),
+            bad.len(),
+            values.len()
+        )
+    } else {
+        bad.join(", ")
+    };
+    Err(Failure(format!(
+        "error: `{}` line {}: the state gives a result that is not finite: {shown}\n  = note: its numbers overflow f64 on the way (a rate of 1e200 squared), or the state lies outside the model's domain (forward dynamics where a joint moves no mass)\n  = help: give values of physical size on this line",
+        rows.table.file,
+        rows.line()
+    )))
 }
+
+/// The columns `kidym fk` writes.
+const POSE_COLUMNS: [&str; 7] = ["x", "y", "z", "qw", "qx", "qy", "qz"];
 
 /// `kidym fk`.
 pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Failure> {
@@ -212,12 +269,12 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
     let mut rows = read_states(states, &names(&c, ""), STATES_HELP)?;
     let interp = Interpreted::new(c);
     let mut out = Sink::stdout();
-    out.push_str("x,y,z,qw,qx,qy,qz\n");
+    out.push_str(&(POSE_COLUMNS.join(",") + "\n"));
     while let Some(q) = rows.next_row() {
         let q = q?;
         let all = interp.call("body_poses", &[&q]).unwrap_or_default();
         let pose = &all[7 * b.index()..7 * b.index() + 7];
-        finite(pose, rows.line())?;
+        finite(pose, &POSE_COLUMNS.map(String::from), &rows)?;
         out.push_str(
             &pose
                 .iter()
@@ -330,7 +387,7 @@ pub fn dynamics(model: &Path, states: &Path, output: Output) -> Result<String, F
             }
         }
         let values = interp.call(name, &groups).unwrap_or_default();
-        finite(&values, rows.line())?;
+        finite(&values, &header, &rows)?;
         out.push_str(
             &values
                 .iter()

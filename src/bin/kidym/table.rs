@@ -46,7 +46,14 @@ impl Table {
         let mut reader = csv::ReaderBuilder::new().from_reader(input);
         let header = reader
             .headers()
-            .map_err(|e| Failure(format!("error: `{file}`: cannot read the header: {e}")))?
+            .map_err(|e| match e.kind() {
+                csv::ErrorKind::Utf8 { err, .. } => Failure(format!(
+                    "error: `{file}` line 1 (field {} of the header): the header is not valid UTF-8 text\n  = help: {}",
+                    err.field() + 1,
+                    crate::states::UTF8_HELP
+                )),
+                _ => Failure(format!("error: `{file}`: cannot read the header: {e}")),
+            })?
             .iter()
             .map(|h| h.trim().to_string())
             .collect();
