@@ -157,3 +157,49 @@ fn a_result_that_overflows_names_the_file_and_the_columns() {
     );
     insta::assert_snapshot!("csv_result_not_finite", err);
 }
+
+/// `kidym ik` on `text` (exit 0: bad poses are rows with a status); returns standard
+/// output and standard error.
+fn ik_run(model: &str, name: &str, text: &[u8]) -> (String, String) {
+    let dir = std::env::temp_dir().join(format!("kidym-csv-messages-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args(["ik", model, "--poses"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let shown = |b: &[u8]| String::from_utf8_lossy(b).replace(path.to_str().unwrap(), "poses.csv");
+    (shown(&o.stdout), shown(&o.stderr))
+}
+
+#[test]
+fn ik_says_where_a_pose_that_is_not_unit_or_not_rigid_is() {
+    // the rows' `pose` column counts poses, not lines: standard error names the line
+    let text = b"x,y,z,qw,qx,qy,qz\n0.5,0,0.6,1,0,0,0\n\n0.5,0,0.6,1,1,0,0\n0.5,0,0.6,0,0,0,0\n0.5,0,0.6,1e200,1e200,0,0\n";
+    let (out, err) = ik_run("models/puma560.toml", "not_unit.csv", text);
+    assert!(
+        out.contains("1,lun,,,,,,,the orientation is not a unit quaternion"),
+        "{out}"
+    );
+    for (line, pose, norm) in [
+        (4, 1, "1.414214e0"),
+        (5, 2, "0.000000e0"),
+        (6, 3, "1.414214e200"),
+    ] {
+        let want = format!(
+            "warning: `poses.csv` line {line}, columns `qw`,`qx`,`qy`,`qz`: the orientation is not a unit quaternion (norm {norm}); normalise it (pose {pose}: no configuration is solved)"
+        );
+        assert!(err.contains(&want), "{want}\n{err}");
+    }
+    assert_eq!(err.lines().count(), 3, "{err}");
+    // three tool points on one line
+    let text = b"K_x,K_y,K_z,E_x,E_y,E_z,D_x,D_y,D_z\n0,0,0,1,1,1,2,2,2\n";
+    let (_, err) = ik_run("models/welder.toml", "collinear.csv", text);
+    assert!(
+        err.contains("warning: `poses.csv` line 2, columns `K_x`,`K_y`,`K_z`,`E_x`"),
+        "{err}"
+    );
+}

@@ -75,17 +75,25 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
     let q = pose.orientation.map(|x| x.value());
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     let p = pose.position.map(|x| x.value());
-    let finite = (p[0] + p[1] + p[2]).is_finite();
+    // each coordinate, not their sum: 1e308 + 1e308 overflows, yet the pose is finite
+    let finite = p[0].is_finite() && p[1].is_finite() && p[2].is_finite();
     // |n² − 1| ≈ 2 |n − 1|: no square root on the good path
     if finite && (n2 - 1.0).abs() <= 2.0 * QUATERNION_TOLERANCE {
         return Ok(());
     }
-    if !(finite && n2.is_finite()) {
+    if !(finite && q.iter().all(|x| x.is_finite())) {
         return Err(IkError::NotFinite);
     }
-    Err(IkError::NotUnitQuaternion {
-        norm: libm::sqrt(n2),
-    })
+    // finite parts whose squares overflow (1e200) or underflow (1e-300): the norm scaled
+    // by the largest part, so that the message gives it
+    let m = q.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let norm = if m == 0.0 {
+        0.0
+    } else {
+        let s = q.map(|x| x / m);
+        m * libm::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + s[3] * s[3])
+    };
+    Err(IkError::NotUnitQuaternion { norm })
 }
 
 /// The result of a closed-form solution. An excess above `reach_tolerance`
@@ -273,7 +281,7 @@ pub fn pose_from_points<S: Scalar>(fit: &PointsFit<S>, tolerance: f64) -> Result
     let sine = fit.sine.value();
     let p = fit.position.map(|x| x.value());
     // guarded divisions keep the sine finite for finite points
-    if !(sine.is_finite() && (p[0] + p[1] + p[2]).is_finite()) {
+    if !(sine.is_finite() && p.iter().all(|x| x.is_finite())) {
         return Err(IkError::NotFinite);
     }
     if sine <= 1e-6 {
@@ -320,6 +328,42 @@ pub fn unwrap_near(x: f64, reference: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Finite poses whose sums or squares overflow are not "not finite" (a position of
+    /// 1e308 in two axes, a quaternion of parts 1e200 said so), and the norm in the
+    /// message is the true one, also where its square underflows.
+    #[test]
+    fn check_pose_names_huge_and_tiny_poses_for_what_they_are() {
+        let pose = |p: [f64; 3], q: [f64; 4]| Pose {
+            position: p,
+            orientation: q,
+        };
+        let unit = [1.0, 0.0, 0.0, 0.0];
+        assert_eq!(check_pose(&pose([1e308, 1e308, 1e308], unit)), Ok(()));
+        for (q, want) in [
+            ([1e200, 1e200, 0.0, 0.0], 1e200 * core::f64::consts::SQRT_2),
+            ([1e-300, 0.0, 0.0, 0.0], 1e-300),
+            ([0.0; 4], 0.0),
+            ([2.0, 0.0, 0.0, 0.0], 2.0),
+        ] {
+            match check_pose(&pose([0.5, 0.0, 0.5], q)) {
+                Err(IkError::NotUnitQuaternion { norm }) => {
+                    assert!((norm - want).abs() <= 1e-15 * want, "{q:?}: {norm}")
+                }
+                other => panic!("{q:?}: {other:?}"),
+            }
+        }
+        for bad in [f64::NAN, f64::INFINITY] {
+            assert_eq!(
+                check_pose(&pose([0.0, bad, 0.0], unit)),
+                Err(IkError::NotFinite)
+            );
+            assert_eq!(
+                check_pose(&pose([0.0; 3], [1.0, 0.0, bad, 0.0])),
+                Err(IkError::NotFinite)
+            );
+        }
+    }
 
     #[test]
     fn rounding_without_libm() {

@@ -84,6 +84,7 @@ pub fn ik(model: &Path, poses: &Path, independent: bool) -> Result<String, Failu
             match interp.tool_pose_from_points(&pts) {
                 Some(Ok(p)) => p,
                 Some(Err(e)) => {
+                    bad_input(&rows, &columns, r, &e);
                     for n in &names {
                         let _ = writeln!(
                             out,
@@ -97,10 +98,14 @@ pub fn ik(model: &Path, poses: &Path, independent: bool) -> Result<String, Failu
                 None => return Err(Failure("error: the model has no three-point input".into())),
             }
         } else {
-            Pose {
+            let pose = Pose {
                 position: [row[0], row[1], row[2]],
                 orientation: [row[3], row[4], row[5], row[6]],
+            };
+            if let Err(e) = kidym::runtime::ik::check_pose(&pose) {
+                bad_input(&rows, &columns[3..], r, &e);
             }
+            pose
         };
         for (k, n) in names.iter().enumerate() {
             let Some(result) = interp.ik_report(k, &pose, &hints[k]) else {
@@ -149,6 +154,24 @@ pub fn ik(model: &Path, poses: &Path, independent: bool) -> Result<String, Failu
         }
     }
     out.finish()
+}
+
+/// A pose no configuration can be solved for because of the input itself (a quaternion
+/// that is not unit, collinear or non-rigid tool points): its rows say why, and standard
+/// error says where, since the `pose` column counts rows, not the file's lines.
+fn bad_input(
+    rows: &crate::states::Rows,
+    columns: &[String],
+    pose: usize,
+    e: &impl std::fmt::Display,
+) {
+    let cols: Vec<String> = columns.iter().map(|c| format!("`{c}`")).collect();
+    eprintln!(
+        "warning: `{}` line {}, columns {}: {e} (pose {pose}: no configuration is solved)",
+        rows.file(),
+        rows.line(),
+        cols.join(",")
+    );
 }
 
 /// A CSV field: quoted if it holds a comma or a quote.

@@ -129,6 +129,11 @@ impl Rows {
     pub fn line(&self) -> u64 {
         self.line
     }
+
+    /// The name of the input in messages.
+    pub fn file(&self) -> &str {
+        &self.table.file
+    }
 }
 
 /// The named columns (any order, extra columns ignored) of a CSV table with a header;
