@@ -428,9 +428,18 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
         "{}",
         stderr(&o)
     );
-    // unknown motion, configuration, criterion
+    // unknown motion, configuration, criterion; a near miss gets a suggestion
     for (args, want) in [
         (vec!["--motion", "zigzag"], "has no motion `zigzag`"),
+        (vec!["--motion", "spiarl"], "did you mean `spiral`?"),
+        (
+            vec!["--motion", "spiral", "--configurations", "uper"],
+            "did you mean `upper`?",
+        ),
+        (
+            vec!["--motion", "spiral", "--criterion", "peak-drives"],
+            "did you mean `peak-drive`?",
+        ),
         (
             vec!["--motion", "spiral", "--configurations", "sideways"],
             "has no configuration `sideways`",

@@ -215,6 +215,7 @@ mod cli {
         for (args, says) in [
             (vec!["--base", "x=0:1"], "error: --base `x=0:1`: expected"),
             (vec!["--base", "q=1"], "unknown axis `q`"),
+            (vec!["--base", "x=0:1:2,"], "an empty axis"),
             (
                 vec!["--base", "x=0", "--criterion", "work"],
                 "unknown criterion",

@@ -10,6 +10,7 @@ mod run;
 mod states;
 mod sweep;
 mod table;
+mod unknown;
 mod verify;
 
 use clap::{Parser, Subcommand};

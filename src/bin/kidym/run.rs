@@ -71,6 +71,20 @@ fn check_samples(r: &Run<'_>) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The error for a `--criterion` that names none (`total_work`: did you mean `total-work`?).
+pub fn unknown_criterion(name: &str) -> Failure {
+    let known: Vec<&str> = kidym_compare::Criterion::ALL
+        .iter()
+        .map(|c| c.name())
+        .collect();
+    Failure(crate::unknown::message(
+        "unknown criterion",
+        name,
+        "criteria",
+        &known,
+    ))
+}
+
 /// Runs the comparison; `Err` also when no configuration is feasible (after printing).
 pub fn run(r: &Run<'_>) -> Result<String, Failure> {
     check_samples(r)?;
@@ -84,20 +98,24 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
     }
     let interp = Interpreted::new(c);
     let Some(motion) = interp.motion(r.motion) else {
-        let help = if motions.is_empty() {
-            "the model has no [[motion]]; add one (docs/model-format.md)".to_string()
-        } else {
-            format!("the motions are: {}", motions.join(", "))
-        };
-        return Err(Failure(format!(
-            "error: model `{model_name}` has no motion `{}`\n  = help: {help}",
-            r.motion
+        if motions.is_empty() {
+            return Err(Failure(format!(
+                "error: model `{model_name}` has no motion `{}`\n  = help: the model has no [[motion]]; add one (docs/model-format.md)",
+                kidym::compiler::model::suggest::shown(r.motion)
+            )));
+        }
+        let known: Vec<&str> = motions.iter().map(String::as_str).collect();
+        return Err(Failure(crate::unknown::message(
+            &format!("model `{model_name}` has no motion"),
+            r.motion,
+            "motions",
+            &known,
         )));
     };
     let criterion: Criterion = r
         .criterion
         .parse()
-        .map_err(|e| Failure(format!("error: `{}`: {e}", r.criterion)))?;
+        .map_err(|_| unknown_criterion(r.criterion))?;
     let configurations = match r.configurations {
         None => None,
         Some(names) => {
@@ -114,9 +132,12 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
                     }
                     Some(i) => idx.push(i),
                     None => {
-                        return Err(Failure(format!(
-                            "error: model `{model_name}` has no configuration `{n}`\n  = help: the configurations are: {}",
-                            all.join(", ")
+                        let known: Vec<&str> = all.iter().map(String::as_str).collect();
+                        return Err(Failure(crate::unknown::message(
+                            &format!("model `{model_name}` has no configuration"),
+                            n,
+                            "configurations",
+                            &known,
                         )));
                     }
                 }

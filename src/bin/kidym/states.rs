@@ -264,10 +264,11 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
         None => c.tool(),
         Some(name) => c.model.body_index(name).ok_or_else(|| {
             let known: Vec<&str> = c.model.bodies.iter().map(|b| b.name.as_str()).collect();
-            Failure(format!(
-                "error: model `{}` has no body `{name}`\n  = help: the bodies are: {}",
-                c.model.name,
-                known.join(", ")
+            Failure(crate::unknown::message(
+                &format!("model `{}` has no body", c.model.name),
+                name,
+                "bodies",
+                &known,
             ))
         })?,
     };

@@ -54,7 +54,7 @@ pub fn sweep(s: &Sweep<'_>) -> Result<String, Failure> {
     let criterion: Criterion = s
         .criterion
         .parse()
-        .map_err(|e| Failure(format!("error: `{}`: {e}", s.criterion)))?;
+        .map_err(|_| crate::run::unknown_criterion(s.criterion))?;
     let compiled = load(s.model)?;
     let name = compiled.model.name.clone();
     if compiled.model.ik.is_none() {
@@ -69,14 +69,11 @@ pub fn sweep(s: &Sweep<'_>) -> Result<String, Failure> {
             .iter()
             .map(|m| m.name.as_str())
             .collect();
-        return Err(Failure(format!(
-            "error: model `{name}` has no motion `{}`\n  = help: the motions are: {}",
+        return Err(Failure(crate::unknown::message(
+            &format!("model `{name}` has no motion"),
             s.motion,
-            if motions.is_empty() {
-                "(none)".to_string()
-            } else {
-                motions.join(", ")
-            }
+            "motions",
+            &motions,
         )));
     }
     let options = Options {
