@@ -6,7 +6,7 @@ use kidym::compiler::urdf::{self, Options};
 use std::path::Path;
 
 /// How many bad URDFs the corpus holds (docs/urdf.md gives the figure).
-const CORPUS: usize = 25;
+const CORPUS: usize = 28;
 
 #[test]
 fn every_bad_urdf_gets_a_located_message() {

@@ -5,7 +5,7 @@
 //! for (`<visual>`, `<collision>`, `<gazebo>`, …) are skipped; `<transmission>` is read by
 //! [`super::transmission`].
 
-use super::error::{Problems, at_pos};
+use super::error::{Problems, not_xml};
 use super::transmission::Transmission;
 use crate::model::Diagnostic;
 use roxmltree::{Document, Node};
@@ -142,13 +142,7 @@ pub fn parse(source: &str, problems: &mut Problems) -> Option<Urdf> {
     let doc = match Document::parse(source) {
         Ok(d) => d,
         Err(e) => {
-            let pos = e.pos();
-            let at = at_pos(source, pos.row as usize, pos.col as usize);
-            problems.push(
-                Diagnostic::new(format!("this is not well-formed XML: {e}"), at..at + 1)
-                    .label("here")
-                    .help("a URDF is an XML document: check the tags and quotes around this place"),
-            );
+            problems.push(not_xml(source, &e));
             return None;
         }
     };

@@ -1,0 +1,2 @@
+<?xml version="1.0"?>
+<!-- a comment, and no element at all -->
