@@ -6,7 +6,7 @@ use kidym::compiler::urdf::{self, Options};
 use std::path::Path;
 
 /// How many bad URDFs the corpus holds (docs/urdf.md gives the figure).
-const CORPUS: usize = 28;
+const CORPUS: usize = 30;
 
 #[test]
 fn every_bad_urdf_gets_a_located_message() {
@@ -57,4 +57,20 @@ fn a_tool_that_is_no_link_or_has_children_is_refused() {
             .render();
         assert!(d.contains(says), "{d}");
     }
+}
+
+#[test]
+fn a_huge_axis_is_normalised_not_zeroed() {
+    // the squares of 1e308 overflow: the axis became `ra(0, 0, 0, j1)`, a model that fails
+    let text = r#"<robot name="r"><link name="base"/><link name="arm"/>
+<joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="1e308 1e308 0"/></joint>
+</robot>"#;
+    let m = urdf::import("huge_axis.urdf", text, &Options::default()).expect("imported");
+    assert!(
+        m.text
+            .contains("ra(0.7071067811865475, 0.7071067811865475, 0, j1)"),
+        "{}",
+        m.text
+    );
+    kidym::compiler::compile("huge_axis.toml", &m.text).expect("the imported model compiles");
 }

@@ -475,7 +475,13 @@ impl Reader<'_> {
             None => Some([1.0, 0.0, 0.0]),
             Some(_) if fixed => Some([1.0, 0.0, 0.0]),
             Some(a) => self.numbers(a, "xyz", Some([1.0, 0.0, 0.0])).and_then(|v| {
-                let len = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let mut len = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if len.is_infinite() {
+                    // squares beyond f64 (xyz="1e308 1e308 0"): the length scaled by the
+                    // largest part (it gave the axis 0 0 0 in the model)
+                    let m = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+                    len = m * v.iter().map(|x| (x / m) * (x / m)).sum::<f64>().sqrt();
+                }
                 if len > 1e-12 {
                     // URDF asks for a unit vector; an exact one is kept exact.
                     Some(if len == 1.0 { v } else { v.map(|x| x / len) })
@@ -495,6 +501,20 @@ impl Reader<'_> {
             Some(l) => {
                 let lower = self.number(l, "lower", Some(0.0));
                 let upper = self.number(l, "upper", Some(0.0));
+                // lower = upper (both 0 when left out) means no range; lower > upper is a
+                // mistake that would otherwise drop the range unsaid
+                if let (Some(lo), Some(hi)) = (lower, upper)
+                    && lo > hi
+                {
+                    let span = l
+                        .attribute_node("lower")
+                        .map_or(start_tag(l), |x| x.range_value());
+                    self.problems.push(
+                        Diagnostic::new(format!("`lower` {lo} is above `upper` {hi}"), span)
+                            .label("above upper")
+                            .help("give lower < upper, or leave both out (or both equal) for a joint without a range"),
+                    );
+                }
                 let effort = self.optional_positive(l, "effort");
                 let velocity = self.optional_positive(l, "velocity");
                 (|| {

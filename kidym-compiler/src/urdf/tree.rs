@@ -238,6 +238,21 @@ fn mimics(
             }
         }
         if urdf.joints[k].mimic.is_none() {
+            if !(mult.is_finite() && off.is_finite()) {
+                // multipliers of 1e308 along a chain: the model would say `inf*q`
+                problems.push(
+                    Diagnostic::new(
+                        format!(
+                            "joint `{}` follows its leader with a multiplier or offset beyond f64 (the chain of mimics multiplies to {mult}, offset {off})",
+                            j.name
+                        ),
+                        m.span.clone(),
+                    )
+                    .label("overflows")
+                    .help("give multipliers and offsets of physical size"),
+                );
+                continue;
+            }
             if mult == 0.0 {
                 problems.push(
                     Diagnostic::new(format!("joint `{}` mimics with multiplier 0", j.name), m.span.clone())
