@@ -6,7 +6,7 @@ use kidym::compiler::urdf::{self, Options};
 use std::path::Path;
 
 /// How many bad URDFs the corpus holds (docs/urdf.md gives the figure).
-const CORPUS: usize = 30;
+const CORPUS: usize = 31;
 
 #[test]
 fn every_bad_urdf_gets_a_located_message() {
@@ -73,4 +73,45 @@ fn a_huge_axis_is_normalised_not_zeroed() {
         m.text
     );
     kidym::compiler::compile("huge_axis.toml", &m.text).expect("the imported model compiles");
+}
+
+/// A URDF whose numbers make constants beyond f64 (a joint 1e200 m from the axis before it: m·r² overflows): the
+/// importer maps it, `kidym check` would refuse the model, so `kidym import` refuses it with
+/// check's message located in the URDF instead of writing that model. (A number of an
+/// `<inertial>` is refused too, but named only by file: check maps frames, not inertias,
+/// back into the URDF.)
+#[test]
+fn kidym_import_refuses_what_check_would_refuse_located_in_the_urdf() {
+    let dir = std::env::temp_dir().join(format!("kidym-import-refused-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("heavy.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="r"><link name="base"/>
+<link name="arm"/><link name="fore"><inertial><mass value="1"/>
+<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/></joint>
+<joint name="j2" type="revolute"><parent link="arm"/><child link="fore"/>
+<origin xyz="1e200 0 0"/><axis xyz="0 0 1"/></joint>
+</robot>"#,
+    )
+    .unwrap();
+    let out = dir.join("heavy.toml");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args([
+            "import",
+            urdf.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("not finite") && err.contains("heavy.urdf:5:14"),
+        "{err}"
+    );
+    assert!(!out.exists(), "no model written");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -355,6 +355,15 @@ pub fn map(
                     Some(_) => "drake:gear_ratio",
                     None => "<mechanicalReduction>",
                 };
+                if !(ratio * m).is_finite() {
+                    // a mimic multiplier of 1e308 times a ratio of 100: `ratio = inf`
+                    problems.push(
+                        Diagnostic::new(format!("the rotor's ratio overflows f64: {source} {} times the mimic multiplier {}", num(ratio), num(m)), at.clone())
+                            .label("this rotor")
+                            .help("give the mimic multiplier and the transmission's ratio of physical size"),
+                    );
+                    continue;
+                }
                 let mut table = String::new();
                 let _ = writeln!(
                     table,

@@ -14,6 +14,7 @@ pub fn import(
         tool: tool.map(str::to_string),
     };
     let mapped = urdf::import_file(urdf_path, &opts).map_err(|d| Failure(d.render()))?;
+    refused_by_check(urdf_path, &mapped.text)?;
     match output {
         None => Ok(mapped.text),
         Some(out) => {
@@ -28,4 +29,33 @@ pub fn import(
             ))
         }
     }
+}
+
+/// An error if `kidym check` would refuse the imported model (a number of the URDF whose
+/// constants overflow f64, a mass of 1e308): the message located in the URDF, as check
+/// gives it for a model that names the URDF in `[model] urdf`, instead of a model file
+/// written only to be refused.
+fn refused_by_check(urdf_path: &Path, text: &str) -> Result<(), Failure> {
+    if kidym::compiler::compile("imported.toml", text).is_ok() {
+        return Ok(());
+    }
+    let dir = urdf_path.parent().unwrap_or(Path::new(""));
+    let file = urdf_path
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let quoted = file.replace('\\', "\\\\").replace('"', "\\\"");
+    let wrapper = format!("[model]\nname = \"imported\"\nurdf = \"{quoted}\"\n");
+    let shown = format!("(the model imported from {})", urdf_path.display());
+    let message = match kidym::compiler::compile_bytes_in(&shown, wrapper.as_bytes(), dir) {
+        Err(d) => d.render(),
+        // not expected: the two paths build the same model; say what check said
+        Ok(_) => match kidym::compiler::compile("imported.toml", text) {
+            Err(d) => d.render(),
+            Ok(_) => return Ok(()),
+        },
+    };
+    Err(Failure(format!(
+        "{message}\n  = note: `kidym import` writes only a model that `kidym check` accepts"
+    )))
 }
