@@ -433,6 +433,10 @@ fn run_writes_json_and_csv_and_rejects_bad_requests() {
         (vec!["--motion", "zigzag"], "has no motion `zigzag`"),
         (vec!["--motion", "spiarl"], "did you mean `spiral`?"),
         (
+            vec!["--motion", "spiral", "--configurations", "upper,"],
+            "an empty name (a comma too many?)",
+        ),
+        (
             vec!["--motion", "spiral", "--configurations", "uper"],
             "did you mean `upper`?",
         ),

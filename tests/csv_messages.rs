@@ -203,3 +203,16 @@ fn ik_says_where_a_pose_that_is_not_unit_or_not_rigid_is() {
         "{err}"
     );
 }
+
+#[test]
+fn a_huge_cell_is_cut_in_the_message() {
+    // 500 000 digits parse as infinity: the message quoted them all (500 KB of stderr)
+    let text = format!("q1,q2,q3,q4,q5,q6\n0,0,0,0,0,1{}\n", "0".repeat(500_000));
+    let err = states_error("fk", "long.csv", text.as_bytes());
+    assert!(err.contains("line 2, column `q6`"), "{err}");
+    assert!(
+        err.contains("… (500001 characters)` is not a finite number"),
+        "{err}"
+    );
+    assert!(err.len() < 500, "{} bytes", err.len());
+}

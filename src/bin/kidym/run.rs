@@ -124,6 +124,11 @@ pub fn run(r: &Run<'_>) -> Result<String, Failure> {
                 .collect();
             let mut idx = Vec::new();
             for n in names {
+                if n.is_empty() {
+                    return Err(Failure(
+                        "error: --configurations has an empty name (a comma too many?)\n  = help: give the names separated by single commas, e.g. --configurations upper,lower".into(),
+                    ));
+                }
                 match all.iter().position(|a| a == n) {
                     Some(i) if idx.contains(&i) => {
                         return Err(Failure(format!(

@@ -7,17 +7,28 @@ use kidym::compiler::{ArgGroup, Compiled};
 use std::path::Path;
 
 /// A cell or header name as a message shows it: control characters (a NUL byte) escaped,
-/// so that what is wrong is visible.
+/// so that what is wrong is visible, and cut after 64 characters (a cell may hold most of
+/// a megabyte: `1000…0` of 500 000 digits, which parses as infinity).
 pub fn shown_cell(cell: &str) -> String {
-    cell.chars()
-        .map(|c| {
-            if c.is_control() || invisible(c) {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
+    let escaped = |s: &str| -> String {
+        s.chars()
+            .map(|c| {
+                if c.is_control() || invisible(c) {
+                    c.escape_default().to_string()
+                } else {
+                    c.to_string()
+                }
+            })
+            .collect()
+    };
+    match cell.char_indices().nth(64) {
+        None => escaped(cell),
+        Some((i, _)) => format!(
+            "{}… ({} characters)",
+            escaped(&cell[..i]),
+            cell.chars().count()
+        ),
+    }
 }
 
 /// Characters that show as nothing (a byte-order mark at the start of a row, zero-width
@@ -193,15 +204,7 @@ pub fn read_columns(table: Table, columns: &[String], help: &str) -> Result<Rows
 /// A header for a message: at most 32 columns, each cut after 64 characters (a header line
 /// may be a megabyte long).
 fn shown_header(header: &[String]) -> String {
-    let cut = |h: &String| match h.char_indices().nth(64) {
-        None => shown_cell(h),
-        Some((i, _)) => format!(
-            "{}… ({} characters)",
-            shown_cell(&h[..i]),
-            h.chars().count()
-        ),
-    };
-    let mut s: Vec<String> = header.iter().take(32).map(cut).collect();
+    let mut s: Vec<String> = header.iter().take(32).map(|h| shown_cell(h)).collect();
     if header.len() > 32 {
         s.push(format!("… ({} columns)", header.len()));
     }
