@@ -70,6 +70,17 @@ fn a_constant_angle_over_a_turn_is_a_warning() {
 }
 
 #[test]
+fn a_huge_constant_angle_is_written_short() {
+    // 1e308 rad (an `rpy` of a URDF) was written with 309 digits and `= inf°`
+    let w = warnings(&with_frame("tx(l1) rz(q2 + 1e308)"));
+    assert!(
+        w.starts_with("warning: the constant angle of `rz` is 1e308 rad (1.5915e307 turns)"),
+        "{w}"
+    );
+    assert!(!w.contains("inf") && w.len() < 600, "{w}");
+}
+
+#[test]
 fn the_shipped_models_have_no_warnings() {
     for m in ["models/puma560.toml", "models/welder.toml"] {
         let text = std::fs::read_to_string(m).unwrap();

@@ -240,21 +240,41 @@ impl Ctx<'_> {
         // (`ry(q3 + 90)`); a whole turn or less (pi, -pi/2) is an ordinary offset.
         if motion == StepKind::Rotate && value.offset.abs() > std::f64::consts::TAU * (1.0 + 1e-12)
         {
+            // huge angles (1e308 from a URDF) in exponent form, not 309 digits or `inf°`
+            let short = |x: f64| {
+                if x.abs() >= 1e9 {
+                    format!("{x:e}")
+                } else {
+                    format!("{x}")
+                }
+            };
             let deg = value.offset.to_degrees();
+            let label = if deg.abs() < 1e9 {
+                format!("{} rad = {deg:.1}°", value.offset)
+            } else if deg.is_finite() {
+                format!("{} rad = {deg:e}°", short(value.offset))
+            } else {
+                format!("{} rad", short(value.offset))
+            };
+            let turns = value.offset / std::f64::consts::TAU;
+            let turns = if turns.abs() >= 1e9 {
+                format!("{turns:.4e}")
+            } else {
+                format!("{turns:.4}")
+            };
             self.warnings.push(
                 Diagnostic::new(
                     format!(
-                        "the constant angle of `{}` is {} rad ({:.4} turns): more than a whole turn",
+                        "the constant angle of `{}` is {} rad ({turns} turns): more than a whole turn",
                         r.name,
-                        value.offset,
-                        value.offset / std::f64::consts::TAU
+                        short(value.offset),
                     ),
                     amount.span.clone(),
                 )
-                .label(format!("{} rad = {deg:.1}°", value.offset))
+                .label(label)
                 .help(format!(
-                    "angles are in radians: for {} degrees write deg({})",
-                    value.offset, value.offset
+                    "angles are in radians: for {0} degrees write deg({0})",
+                    short(value.offset)
                 )),
             );
         }
