@@ -6,6 +6,7 @@ mod csv_lines;
 mod html;
 mod ik;
 mod import;
+mod outputs;
 mod run;
 mod states;
 mod sweep;
@@ -194,7 +195,8 @@ fn main() -> ExitCode {
             independent,
         } => ik::ik(&model, &poses, independent),
         Command::Import { urdf, output, tool } => {
-            import::import(&urdf, output.as_deref(), tool.as_deref())
+            outputs::not_the_input(output.as_deref(), "--output", &urdf)
+                .and_then(|()| import::import(&urdf, output.as_deref(), tool.as_deref()))
         }
         Command::Run {
             model,
@@ -208,18 +210,20 @@ fn main() -> ExitCode {
             base,
             html,
             figures,
-        } => run::run(&run::Run {
-            model: &model,
-            motion: &motion,
-            samples,
-            criterion: &criterion,
-            json,
-            csv: csv.as_deref(),
-            configurations: configurations.as_deref(),
-            verify,
-            base: base.as_deref(),
-            html: html.as_deref(),
-            figures: figures.as_deref(),
+        } => outputs::not_the_input(html.as_deref(), "--html", &model).and_then(|()| {
+            run::run(&run::Run {
+                model: &model,
+                motion: &motion,
+                samples,
+                criterion: &criterion,
+                json,
+                csv: csv.as_deref(),
+                configurations: configurations.as_deref(),
+                verify,
+                base: base.as_deref(),
+                html: html.as_deref(),
+                figures: figures.as_deref(),
+            })
         }),
         Command::Sweep {
             model,
@@ -228,16 +232,19 @@ fn main() -> ExitCode {
             samples,
             criterion,
             csv,
-        } => sweep::sweep(&sweep::Sweep {
-            model: &model,
-            motion: &motion,
-            base: &base,
-            samples,
-            criterion: &criterion,
-            csv: csv.as_deref(),
+        } => outputs::not_the_input(csv.as_deref(), "--csv", &model).and_then(|()| {
+            sweep::sweep(&sweep::Sweep {
+                model: &model,
+                motion: &motion,
+                base: &base,
+                samples,
+                criterion: &criterion,
+                csv: csv.as_deref(),
+            })
         }),
         Command::View { model, html, pose } => {
-            html::view_command(&model, html.as_deref(), pose.as_deref())
+            outputs::not_the_input(html.as_deref(), "--html", &model)
+                .and_then(|()| html::view_command(&model, html.as_deref(), pose.as_deref()))
         }
     };
     match result.and_then(|text| write_stdout(&text)) {
