@@ -22,20 +22,6 @@ pub fn at_pos(source: &str, row: usize, col: usize) -> usize {
     source.len()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::at_pos;
-
-    #[test]
-    fn rows_and_columns_are_from_one() {
-        let s = "ab\ncé d\n";
-        assert_eq!(at_pos(s, 1, 1), 0);
-        // `é` is two bytes
-        assert_eq!(at_pos(s, 2, 3), 6);
-        assert_eq!(at_pos(s, 9, 1), s.len());
-    }
-}
-
 /// The diagnostic of a text roxmltree refuses. The errors it places at 1:1 for want of a
 /// position are placed where they are: a file cut short at its end, a DTD at `<!DOCTYPE`.
 pub fn not_xml(source: &str, e: &roxmltree::Error) -> Diagnostic {
@@ -71,4 +57,18 @@ pub fn not_xml(source: &str, e: &roxmltree::Error) -> Diagnostic {
     Diagnostic::new(format!("this is not well-formed XML: {e}"), at..at + width)
         .label(label)
         .help(help)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::at_pos;
+
+    #[test]
+    fn rows_and_columns_are_from_one() {
+        let s = "ab\ncé d\n";
+        assert_eq!(at_pos(s, 1, 1), 0);
+        // `é` is two bytes
+        assert_eq!(at_pos(s, 2, 3), 6);
+        assert_eq!(at_pos(s, 9, 1), s.len());
+    }
 }
