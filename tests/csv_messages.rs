@@ -90,6 +90,11 @@ fn an_empty_file_says_it_is_empty_and_which_header_it_needs() {
         "{err}"
     );
     insta::assert_snapshot!("csv_empty_file", err);
+    // blank lines only are empty too; a first line of empty names is not
+    let err = states_error("fk", "blank.csv", b"\n\n\n");
+    assert!(err.contains("`states.csv` is empty"), "{err}");
+    let err = states_error("fk", "commas.csv", b",,,\n1,2,3\n");
+    assert!(err.contains("`states.csv` line 1: the header names no column"), "{err}");
 }
 
 #[test]

@@ -174,8 +174,14 @@ pub fn read_columns(table: Table, columns: &[String], help: &str) -> Result<Rows
         }
     }
     if header.iter().all(|h| h.is_empty()) {
+        // no line at all (blank lines aside), or a first line of empty names (`,,,`)
+        let what = if header.is_empty() {
+            format!("`{file}` is empty")
+        } else {
+            format!("`{file}` line 1: the header names no column")
+        };
         return Err(Failure(format!(
-            "error: `{file}` is empty: the first line must be a header naming the columns ({})\n  = help: {help}",
+            "error: {what}: the first line must be a header naming the columns ({})\n  = help: {help}",
             shown_header(columns)
         )));
     }
