@@ -94,7 +94,10 @@ fn an_empty_file_says_it_is_empty_and_which_header_it_needs() {
     let err = states_error("fk", "blank.csv", b"\n\n\n");
     assert!(err.contains("`states.csv` is empty"), "{err}");
     let err = states_error("fk", "commas.csv", b",,,\n1,2,3\n");
-    assert!(err.contains("`states.csv` line 1: the header names no column"), "{err}");
+    assert!(
+        err.contains("`states.csv` line 1: the header names no column"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -333,6 +333,32 @@ fn unwritable_report_path_is_a_clear_error() {
     let o = kidym(&["view", "models/welder.toml", "--pose", "1,2,3"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--pose takes 7 numbers"));
+    // a quaternion far from unit is shown normalised, and standard error says so
+    // (`kidym ik` refuses it; the page normalised it without a word)
+    let page = out_dir().join("view-norm2.html");
+    let o = kidym(&[
+        "view",
+        "models/welder.toml",
+        "--pose",
+        "0.6,0.15,0.25,0,2,0,0",
+        "--html",
+        page.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("note: the orientation of --pose has norm 2, not 1: shown normalised"),
+        "{err}"
+    );
+    let o = kidym(&[
+        "view",
+        "models/welder.toml",
+        "--pose",
+        "0.6,0.15,0.25,0,1,0,0",
+        "--html",
+        page.to_str().unwrap(),
+    ]);
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("note:"));
 }
 
 #[test]

@@ -161,6 +161,12 @@ pub fn view_command(
                 "error: the orientation of --pose (qw,qx,qy,qz) is zero or too large to normalise\n  = help: give a unit quaternion, e.g. 1,0,0,0".to_string(),
             ));
         }
+        // `kidym ik` refuses such a pose; the page shows the rotation meant, and says so
+        if (n - 1.0).abs() > kidym::runtime::ik::QUATERNION_TOLERANCE {
+            eprintln!(
+                "note: the orientation of --pose has norm {n}, not 1: shown normalised (qw,qx,qy,qz divided by {n})"
+            );
+        }
         let pose = Pose {
             position: [p[0], p[1], p[2]],
             orientation: [p[3] / n, p[4] / n, p[5] / n, p[6] / n],
