@@ -264,3 +264,44 @@ mod huge_names {
         assert!(started.elapsed().as_secs() < 30, "{:?}", started.elapsed());
     }
 }
+
+/// A model of 2 000 coordinates (a URDF chain) took over 9 GB in `kidym import` and
+/// `kidym check` before it was killed; beyond `MAX_COORDINATES` = 500 it is now a located
+/// error, found before the rest of the validation (which alone took 11 s at 2 000).
+#[test]
+fn too_many_coordinates_are_a_located_error_in_bounded_time() {
+    let chain = |n: usize| {
+        let mut t = format!(
+            "[model]\nname = \"chain\"\ncoordinates = [{}]\n",
+            (0..n)
+                .map(|i| format!("\"q{i}\""))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        for i in 0..n {
+            let parent = if i > 0 {
+                format!("parent = \"b{}\"\n", i - 1)
+            } else {
+                String::new()
+            };
+            t += &format!(
+                "[[body]]\nname = \"b{i}\"\n{parent}frame = \"rz(q{i}) tx(0.1)\"\nmass = 1\n"
+            );
+        }
+        t
+    };
+    let start = std::time::Instant::now();
+    let text = refused("chain.toml", &chain(2_000));
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(text.contains("chain.toml:3:15"), "{text}");
+    assert!(
+        text.contains("the model has 2000 coordinates; kidym compiles at most 500"),
+        "{text}"
+    );
+    assert_eq!(text.matches("error:").count(), 1, "{text}");
+    assert_eq!(kidym::compiler::model::MAX_COORDINATES, 500);
+}

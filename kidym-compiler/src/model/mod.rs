@@ -28,7 +28,7 @@ mod validate_values;
 pub use crate::ids::{BodyId, CoordinateId, PointId};
 pub use diagnostic::{Diagnostic, Diagnostics, line_col};
 pub use expr::{Expr, ExprKind, Symbol};
-pub use validate::parse_model;
+pub use validate::{MAX_COORDINATES, parse_model};
 
 /// A validated model.
 #[derive(Clone, Debug, PartialEq)]

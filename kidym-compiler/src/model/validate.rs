@@ -9,6 +9,11 @@ use super::suggest::{did_you_mean, shown};
 use std::collections::{HashMap, HashSet};
 use toml::Spanned;
 
+/// The most coordinates a model may have. The compile's memory grows as n² and its time
+/// faster (a chain of 200 revolute joints: 1.2 s and 230 MB for `kidym import`, which
+/// checks its model; 2 000 ran out of 9 GB): beyond this, a clear error instead.
+pub const MAX_COORDINATES: usize = 500;
+
 /// Reads and validates a model.
 ///
 /// `file` is the name used in messages; `source` the file's text.
@@ -220,6 +225,10 @@ impl<'a> Ctx<'a> {
         let name = m.name.get_ref().clone();
         self.name_ok(NameKind::Model, "model", &name, m.name.span());
         self.declare_coordinates(&m.coordinates);
+        if m.coordinates.get_ref().len() > MAX_COORDINATES {
+            // the rest of the validation is itself slow at that size (11 s for 2 000)
+            return None;
+        }
         self.parameters(raw);
         let gravity = match &m.gravity {
             Some(g) => self.vector(g, "gravity").unwrap_or([0.0; 3]),
@@ -262,6 +271,17 @@ impl<'a> Ctx<'a> {
     }
 
     fn declare_coordinates(&mut self, coords: &Spanned<Vec<Str>>) {
+        let n = coords.get_ref().len();
+        if n > MAX_COORDINATES {
+            self.error(
+                Diagnostic::new(
+                    format!("the model has {n} coordinates; kidym compiles at most {MAX_COORDINATES}"),
+                    coords.span(),
+                )
+                .label("too many coordinates")
+                .help("the compile grows as the square of the coordinates in memory (the mass matrix alone has n² entries): 2 000 took over 9 GB; split the model, or make joints that do not move fixed"),
+            );
+        }
         if coords.get_ref().is_empty() {
             self.error(
                 Diagnostic::new("the model has no coordinates", coords.span())
