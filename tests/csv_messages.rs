@@ -224,3 +224,24 @@ fn a_huge_cell_is_cut_in_the_message() {
     );
     assert!(err.len() < 500, "{} bytes", err.len());
 }
+
+#[test]
+fn a_missing_time_column_is_explained() {
+    // tests/data/long_chain.toml's given force depends on t
+    let dir = std::env::temp_dir().join(format!("kidym-csv-messages-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("no_t.csv");
+    std::fs::write(&path, "q1,q2,q1_v,q2_v,q1_a,q2_a\n0,0,0,0,0,0\n").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_kidym"))
+        .args(["dynamics", "tests/data/long_chain.toml", "--states"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("lacks the column `t`"), "{err}");
+    assert!(
+        err.contains("and `t`, the time in s, which the model's given forces depend on"),
+        "{err}"
+    );
+}

@@ -373,7 +373,13 @@ pub fn dynamics(model: &Path, states: &Path, output: Output) -> Result<String, F
     } else {
         STATES_HELP
     };
-    let mut rows = read_states(states, &columns, help)?;
+    // a missing `t` was not explained by the help
+    let help = if uses_time {
+        format!("{help}; and `t`, the time in s, which the model's given forces depend on")
+    } else {
+        help.to_string()
+    };
+    let mut rows = read_states(states, &columns, &help)?;
     let header: Vec<String> = match output {
         Output::Inverse | Output::Gravity | Output::Bias => drives,
         Output::Forward => names(&c, "_a"),
