@@ -168,7 +168,7 @@ impl Spliced {
                 }
             }
         }
-        let urdf_name = self.urdf.display().to_string();
+        let urdf_name = shown_path(&self.urdf);
         [
             Diagnostics::new(file, source, own),
             Diagnostics::new(&urdf_name, &self.urdf_text, urdf),
@@ -212,7 +212,7 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
             );
         }
     };
-    let urdf_name = path.display().to_string();
+    let urdf_name = shown_path(&path);
     let text = match std::str::from_utf8(&bytes) {
         Ok(t) => t,
         Err(e) => {
@@ -305,4 +305,23 @@ fn split_keys(s: &str) -> Vec<String> {
     }
     out.push(cur.trim().to_string());
     out
+}
+
+/// `path` as messages name it: `a/b/../c` as `a/c` (lexically, so that a model in
+/// `tests/x/` naming `../urdf/r.urdf` is not shown as `tests/x/../urdf/r.urdf`); a `..`
+/// that cannot be folded (leading, or after another `..`) is kept.
+fn shown_path(path: &std::path::Path) -> String {
+    use std::path::Component;
+    let mut parts: Vec<Component<'_>> = Vec::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(parts.last(), Some(Component::Normal(_))) => {
+                parts.pop();
+            }
+            _ => parts.push(c),
+        }
+    }
+    let shown: std::path::PathBuf = parts.iter().collect();
+    shown.display().to_string()
 }
