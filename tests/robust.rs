@@ -305,3 +305,34 @@ fn too_many_coordinates_are_a_located_error_in_bounded_time() {
     assert_eq!(text.matches("error:").count(), 1, "{text}");
     assert_eq!(kidym::compiler::model::MAX_COORDINATES, 500);
 }
+
+/// 20 000 bodies with an unknown parent: `kidym check` took 194 s, 8.7 GB and wrote 3 GB
+/// of messages (each listed every body and quoted the whole file); now the first 100
+/// problems are shown, each listing 32 names, then the count of the rest.
+#[test]
+fn twenty_thousand_problems_are_summarised_in_bounded_time_and_text() {
+    let mut text = String::from(
+        "[model]\nname = \"c\"\ncoordinates = [\"q\"]\n[[body]]\nname = \"b\"\nframe = \"rz(q)\"\n",
+    );
+    for i in 0..20_000 {
+        text += &format!("[[body]]\nname = \"x{i}\"\nparent = \"nope\"\nframe = \"\"\n");
+    }
+    let start = std::time::Instant::now();
+    let shown = refused("many.toml", &text);
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(30),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(shown.len() < 100_000, "{} bytes", shown.len());
+    // 100 problems shown (all but one an unknown parent), and the summary
+    assert_eq!(shown.matches("error: ").count(), 101);
+    assert!(shown.matches("unknown parent `nope`").count() >= 99);
+    assert!(shown.contains("… (20001 in all)"), "the listing is cut");
+    assert!(
+        shown.contains("… and 19901 more (the first 100 are shown: mend them first)")
+            && shown.ends_with("error: 20001 problems in many.toml\n"),
+        "{}",
+        &shown[shown.len() - 300..]
+    );
+}

@@ -76,6 +76,9 @@ pub struct Diagnostics {
     pub list: Vec<Diagnostic>,
 }
 
+/// The most problems a rendering shows; the count of the rest follows.
+pub const MAX_RENDERED: usize = 100;
+
 impl Diagnostics {
     /// Diagnostics for `file` with text `source`.
     pub fn new(file: &str, source: &str, list: Vec<Diagnostic>) -> Self {
@@ -108,7 +111,8 @@ impl Diagnostics {
     fn render_as(&self, level: Level<'_>, summary: bool) -> String {
         let renderer = Renderer::plain();
         let mut out = String::new();
-        for d in &self.list {
+        // each problem quotes the file: 20 000 of them took minutes and gigabytes
+        for d in self.list.iter().take(MAX_RENDERED) {
             let message = cut_long_words(&d.message);
             let label = cut_long_words(&d.label);
             let help = d.help.as_deref().map(cut_long_words);
@@ -131,6 +135,12 @@ impl Diagnostics {
             };
             out.push_str(&renderer.render(&[group]));
             out.push_str("\n\n");
+        }
+        if self.list.len() > MAX_RENDERED {
+            out.push_str(&format!(
+                "… and {} more (the first {MAX_RENDERED} are shown: mend them first)\n\n",
+                self.list.len() - MAX_RENDERED
+            ));
         }
         if self.list.len() > 1 && summary {
             out.push_str(&format!(

@@ -10,6 +10,12 @@ use std::borrow::Cow;
 /// length, and a name this long is not a typo of a short one.
 const MAX_COMPARED: usize = 64;
 
+/// Beyond this many candidates, no edit-distance suggestion (a difference of case only).
+const MAX_CANDIDATES: usize = 1000;
+
+/// Names a listing shows; the count of the rest follows.
+const MAX_LISTED: usize = 32;
+
 /// Names in messages are cut to this many characters, so that a huge name does not flood
 /// the terminal.
 const MAX_SHOWN: usize = 48;
@@ -43,7 +49,9 @@ fn nearest<'a>(
         return Some(c);
     }
     let n = name.chars().count();
-    if n < shortest || n > MAX_COMPARED {
+    // among thousands of names, a near one by edit distance is a guess, and asking it for
+    // each of thousands of unknown names took minutes: only the case is compared then
+    if n < shortest || n > MAX_COMPARED || candidates.len() > MAX_CANDIDATES {
         return None;
     }
     candidates
@@ -87,13 +95,18 @@ pub fn shown(name: &str) -> Cow<'_, str> {
     }
 }
 
-/// Names for a list in a help text, each cut like [`shown`], joined by commas.
+/// Names for a list in a help text, each cut like [`shown`], joined by commas; at most
+/// 32, then how many there are.
 pub fn listing<S: AsRef<str>>(names: &[S]) -> String {
-    names
+    let mut shown_names: Vec<Cow<'_, str>> = names
         .iter()
+        .take(MAX_LISTED)
         .map(|n| shown(n.as_ref()))
-        .collect::<Vec<_>>()
-        .join(", ")
+        .collect();
+    if names.len() > MAX_LISTED {
+        shown_names.push(Cow::Owned(format!("… ({} in all)", names.len())));
+    }
+    shown_names.join(", ")
 }
 
 /// Levenshtein distance, one row at a time.

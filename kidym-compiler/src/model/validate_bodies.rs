@@ -37,6 +37,7 @@ impl Ctx<'_> {
         }
         // Parents by index into `raw`; None is the base.
         let mut parent: Vec<Option<Option<usize>>> = Vec::new();
+        let mut known: Option<Vec<&str>> = None;
         for b in raw {
             let p = match &b.get_ref().parent {
                 None => Some(None),
@@ -44,8 +45,12 @@ impl Ctx<'_> {
                 Some(p) => match names.get(p.get_ref()) {
                     Some(&j) => Some(Some(j)),
                     None => {
-                        let mut known: Vec<&str> = names.keys().map(String::as_str).collect();
-                        known.sort();
+                        // sorted once: per unknown parent it was quadratic in the bodies
+                        let known = known.get_or_insert_with(|| {
+                            let mut k: Vec<&str> = names.keys().map(String::as_str).collect();
+                            k.sort();
+                            k
+                        });
                         let help = did_you_mean(p.get_ref(), known.iter().copied(), "", || {
                             format!(
                                 "the parent is `base` or one of the bodies: {}",
