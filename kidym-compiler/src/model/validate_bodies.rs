@@ -54,7 +54,7 @@ impl Ctx<'_> {
                         let help = did_you_mean(p.get_ref(), known.iter().copied(), "", || {
                             format!(
                                 "the parent is `base` or one of the bodies: {}",
-                                listing(&known)
+                                listing(known)
                             )
                         });
                         self.error(
