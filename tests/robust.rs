@@ -264,3 +264,75 @@ mod huge_names {
         assert!(started.elapsed().as_secs() < 30, "{:?}", started.elapsed());
     }
 }
+
+/// A model of 2 000 coordinates (a URDF chain) took over 9 GB in `kidym import` and
+/// `kidym check` before it was killed; beyond `MAX_COORDINATES` = 500 it is now a located
+/// error, found before the rest of the validation (which alone took 11 s at 2 000).
+#[test]
+fn too_many_coordinates_are_a_located_error_in_bounded_time() {
+    let chain = |n: usize| {
+        let mut t = format!(
+            "[model]\nname = \"chain\"\ncoordinates = [{}]\n",
+            (0..n)
+                .map(|i| format!("\"q{i}\""))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        for i in 0..n {
+            let parent = if i > 0 {
+                format!("parent = \"b{}\"\n", i - 1)
+            } else {
+                String::new()
+            };
+            t += &format!(
+                "[[body]]\nname = \"b{i}\"\n{parent}frame = \"rz(q{i}) tx(0.1)\"\nmass = 1\n"
+            );
+        }
+        t
+    };
+    let start = std::time::Instant::now();
+    let text = refused("chain.toml", &chain(2_000));
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(text.contains("chain.toml:3:15"), "{text}");
+    assert!(
+        text.contains("the model has 2000 coordinates; kidym compiles at most 500"),
+        "{text}"
+    );
+    assert_eq!(text.matches("error:").count(), 1, "{text}");
+    assert_eq!(kidym::compiler::model::MAX_COORDINATES, 500);
+}
+
+/// 20 000 bodies with an unknown parent: `kidym check` took 194 s, 8.7 GB and wrote 3 GB
+/// of messages (each listed every body and quoted the whole file); now the first 100
+/// problems are shown, each listing 32 names, then the count of the rest.
+#[test]
+fn twenty_thousand_problems_are_summarised_in_bounded_time_and_text() {
+    let mut text = String::from(
+        "[model]\nname = \"c\"\ncoordinates = [\"q\"]\n[[body]]\nname = \"b\"\nframe = \"rz(q)\"\n",
+    );
+    for i in 0..20_000 {
+        text += &format!("[[body]]\nname = \"x{i}\"\nparent = \"nope\"\nframe = \"\"\n");
+    }
+    let start = std::time::Instant::now();
+    let shown = refused("many.toml", &text);
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(30),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(shown.len() < 100_000, "{} bytes", shown.len());
+    // 100 problems shown (all but one an unknown parent), and the summary
+    assert_eq!(shown.matches("error: ").count(), 101);
+    assert!(shown.matches("unknown parent `nope`").count() >= 99);
+    assert!(shown.contains("… (20001 in all)"), "the listing is cut");
+    assert!(
+        shown.contains("… and 19901 more (the first 100 are shown: mend them first)")
+            && shown.ends_with("error: 20001 problems in many.toml\n"),
+        "{}",
+        &shown[shown.len() - 300..]
+    );
+}
