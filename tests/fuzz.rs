@@ -173,24 +173,15 @@ fn mutants_neither_crash_nor_hang_nor_fail_to_expand() {
         accepted * 20 > mutants,
         "only {accepted} of {mutants} mutants compiled"
     );
-    if findings.is_empty() {
-        return;
-    }
-    let saved = target.join("fuzz-findings");
-    std::fs::create_dir_all(&saved).expect("a findings directory");
     let corpus = corpus();
     let m = mutator(&corpus);
-    for f in &findings {
-        if let Some(i) = f.split('\t').next().and_then(|i| i.parse::<u64>().ok()) {
-            let (_, text) = m.mutant(seed, i);
-            let _ = std::fs::write(saved.join(format!("seed{seed}-{i}.toml")), text);
-        }
-    }
-    panic!(
-        "{} of {mutants} mutants (seed {seed}) found problems; inputs in {}:\n{}",
-        findings.len(),
-        saved.display(),
-        findings.join("\n")
+    fuzzing::fail_on_findings(
+        &findings,
+        "mutants",
+        seed,
+        mutants,
+        |i| format!("seed{seed}-{i}.toml"),
+        |i| m.mutant(seed, i).1,
     );
 }
 

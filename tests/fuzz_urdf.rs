@@ -155,26 +155,15 @@ fn urdf_mutants_neither_crash_nor_hang_nor_import_what_check_refuses() {
         accepted * 10 > mutants,
         "only {accepted} of {mutants} mutants were imported"
     );
-    if findings.is_empty() {
-        return;
-    }
-    let saved = target.join("fuzz-findings");
-    std::fs::create_dir_all(&saved).expect("a findings directory");
     let corpus = corpus();
     let m = mutator(&corpus);
-    for f in &findings {
-        if let Some(i) = f.split('\t').next().and_then(|i| i.parse::<u64>().ok()) {
-            let _ = std::fs::write(
-                saved.join(format!("urdf-seed{seed}-{i}.urdf")),
-                m.mutant(seed, i).1,
-            );
-        }
-    }
-    panic!(
-        "{} of {mutants} URDF mutants (seed {seed}) found problems; inputs in {}:\n{}",
-        findings.len(),
-        saved.display(),
-        findings.join("\n")
+    fuzzing::fail_on_findings(
+        &findings,
+        "URDF mutants",
+        seed,
+        mutants,
+        |i| format!("urdf-seed{seed}-{i}.urdf"),
+        |i| m.mutant(seed, i).1,
     );
 }
 

@@ -317,6 +317,35 @@ pub fn run(c: &Campaign, seed: u64, mutants: u64, work: &Path) -> (Vec<String>, 
     (results.into_iter().flat_map(|r| r.0).collect(), accepted)
 }
 
+/// Fails the test if there are findings, with every finding's input saved under
+/// `target/fuzz-findings/` as `file(index)` (the mutant `input(index)`), so that it can be
+/// reproduced; `what` names the mutants in the message.
+pub fn fail_on_findings(
+    findings: &[String],
+    what: &str,
+    seed: u64,
+    mutants: u64,
+    file: impl Fn(u64) -> String,
+    input: impl Fn(u64) -> String,
+) {
+    if findings.is_empty() {
+        return;
+    }
+    let saved = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-findings");
+    std::fs::create_dir_all(&saved).expect("a findings directory");
+    for f in findings {
+        if let Some(i) = f.split('\t').next().and_then(|i| i.parse::<u64>().ok()) {
+            let _ = std::fs::write(saved.join(file(i)), input(i));
+        }
+    }
+    panic!(
+        "{} of {mutants} {what} (seed {seed}) found problems; inputs in {}:\n{}",
+        findings.len(),
+        saved.display(),
+        findings.join("\n")
+    );
+}
+
 /// A number from the environment, or `default`.
 pub fn env_number(name: &str, default: u64) -> u64 {
     std::env::var(name)
