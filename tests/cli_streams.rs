@@ -109,6 +109,16 @@ fn ik_answers_each_pose_before_reading_the_next() {
     assert!(child.wait().expect("kidym ends").success());
 }
 
+/// `kidym ARGS` (split into words by the shell) under a 1 GB address-space limit.
+#[cfg(unix)]
+fn kidym_in_1_gb(args: &str) -> std::process::Output {
+    let script = format!("ulimit -v 1000000; exec \"$0\" {args}");
+    Command::new("sh")
+        .args(["-c", &script, env!("CARGO_BIN_EXE_kidym")])
+        .output()
+        .expect("sh runs")
+}
+
 /// `/dev/zero` has no line breaks: a clear error after at most a megabyte, not an attempt to
 /// read it whole (it aborted allocating 2 GB). Run under a 1 GB address-space limit.
 #[cfg(unix)]
@@ -119,11 +129,7 @@ fn a_line_less_input_is_an_error_in_bounded_memory() {
         ("dynamics", "--states", TWO_LINK),
         ("ik", "--poses", PUMA),
     ] {
-        let script = format!("ulimit -v 1000000; exec \"$0\" {command} {model} {flag} /dev/zero",);
-        let o = Command::new("sh")
-            .args(["-c", &script, env!("CARGO_BIN_EXE_kidym")])
-            .output()
-            .expect("sh runs");
+        let o = kidym_in_1_gb(&format!("{command} {model} {flag} /dev/zero"));
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{command}: {err}");
         assert!(
@@ -140,11 +146,7 @@ fn a_line_less_input_is_an_error_in_bounded_memory() {
 #[test]
 fn an_endless_model_or_urdf_file_is_an_error_in_bounded_memory() {
     for (command, what) in [("check", "model file"), ("import", "URDF file")] {
-        let script = format!("ulimit -v 1000000; exec \"$0\" {command} /dev/zero");
-        let o = Command::new("sh")
-            .args(["-c", &script, env!("CARGO_BIN_EXE_kidym")])
-            .output()
-            .expect("sh runs");
+        let o = kidym_in_1_gb(&format!("{command} /dev/zero"));
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{command}: {err}");
         assert!(
