@@ -17,11 +17,18 @@ mod fuzzing;
 use fuzzing::{Campaign, Mutator};
 use kidym::compiler::{compile, emit, eval::Interpreted};
 use kidym::runtime::Pose;
-use std::path::Path;
 
 const CAMPAIGN: Campaign = Campaign {
     worker_env: "KIDYM_FUZZ_WORKER",
     worker_test: "fuzz_worker",
+    mutants_env: ("KIDYM_FUZZ_MUTANTS", 5_000),
+    seed_env: "KIDYM_FUZZ_SEED",
+    name: "fuzz",
+    accepted: "accepted by check (each expanded and interpreted)",
+    // the mutants must reach the back ends, or the run tests only the validation
+    accepted_at_least: (20, "compiled"),
+    what: "mutants",
+    finding_file: ("seed", "toml"),
 };
 
 /// The seed corpus: every model file of the repository, sorted by path.
@@ -156,33 +163,9 @@ fn fuzz_worker() {
 
 #[test]
 fn mutants_neither_crash_nor_hang_nor_fail_to_expand() {
-    if std::env::var(CAMPAIGN.worker_env).is_ok() {
-        return;
-    }
-    let mutants = fuzzing::env_number("KIDYM_FUZZ_MUTANTS", 5_000);
-    let seed = fuzzing::env_number("KIDYM_FUZZ_SEED", 1);
-    let target = Path::new(env!("CARGO_MANIFEST_DIR")).join("target");
-    let work = target.join(format!("fuzz-work-{}", std::process::id()));
-    let (findings, accepted) = fuzzing::run(&CAMPAIGN, seed, mutants, &work);
-    eprintln!(
-        "fuzz: {mutants} mutants of seed {seed}, {accepted} accepted by check (each expanded and interpreted), {} findings",
-        findings.len()
-    );
-    // the mutants must reach the back ends, or the run tests only the validation
-    assert!(
-        accepted * 20 > mutants,
-        "only {accepted} of {mutants} mutants compiled"
-    );
     let corpus = corpus();
     let m = mutator(&corpus);
-    fuzzing::fail_on_findings(
-        &findings,
-        "mutants",
-        seed,
-        mutants,
-        |i| format!("seed{seed}-{i}.toml"),
-        |i| m.mutant(seed, i).1,
-    );
+    fuzzing::drive(&CAMPAIGN, |s, i| m.mutant(s, i));
 }
 
 /// The mutator keeps to its corpus and is deterministic (a finding is reproducible from its

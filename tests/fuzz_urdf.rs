@@ -14,11 +14,18 @@ mod fuzzing;
 
 use fuzzing::{Campaign, Mutator};
 use kidym::compiler::{compile, urdf};
-use std::path::Path;
 
 const CAMPAIGN: Campaign = Campaign {
     worker_env: "KIDYM_FUZZ_URDF_WORKER",
     worker_test: "fuzz_urdf_worker",
+    mutants_env: ("KIDYM_FUZZ_URDF_MUTANTS", 600),
+    seed_env: "KIDYM_FUZZ_URDF_SEED",
+    name: "fuzz_urdf",
+    accepted: "imported (each checked and interpreted)",
+    // the mutants must get through the importer, or the run tests only the XML reader
+    accepted_at_least: (10, "were imported"),
+    what: "URDF mutants",
+    finding_file: ("urdf-seed", "urdf"),
 };
 
 /// Tokens a mutation inserts: XML syntax, URDF elements and attributes, entities and DTDs
@@ -138,33 +145,9 @@ fn fuzz_urdf_worker() {
 
 #[test]
 fn urdf_mutants_neither_crash_nor_hang_nor_import_what_check_refuses() {
-    if std::env::var(CAMPAIGN.worker_env).is_ok() {
-        return;
-    }
-    let mutants = fuzzing::env_number("KIDYM_FUZZ_URDF_MUTANTS", 600);
-    let seed = fuzzing::env_number("KIDYM_FUZZ_URDF_SEED", 1);
-    let target = Path::new(env!("CARGO_MANIFEST_DIR")).join("target");
-    let work = target.join(format!("fuzz-urdf-work-{}", std::process::id()));
-    let (findings, accepted) = fuzzing::run(&CAMPAIGN, seed, mutants, &work);
-    eprintln!(
-        "fuzz_urdf: {mutants} mutants of seed {seed}, {accepted} imported (each checked and interpreted), {} findings",
-        findings.len()
-    );
-    // the mutants must get through the importer, or the run tests only the XML reader
-    assert!(
-        accepted * 10 > mutants,
-        "only {accepted} of {mutants} mutants were imported"
-    );
     let corpus = corpus();
     let m = mutator(&corpus);
-    fuzzing::fail_on_findings(
-        &findings,
-        "URDF mutants",
-        seed,
-        mutants,
-        |i| format!("urdf-seed{seed}-{i}.urdf"),
-        |i| m.mutant(seed, i).1,
-    );
+    fuzzing::drive(&CAMPAIGN, |s, i| m.mutant(s, i));
 }
 
 /// The mutator is deterministic over this corpus.

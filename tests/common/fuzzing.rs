@@ -146,13 +146,28 @@ impl Mutator<'_> {
     }
 }
 
-/// A fuzzing campaign: the environment variable that makes the test binary a worker, and
-/// the name of the worker's test function.
+/// A fuzzing campaign: how its test binary becomes a worker, which environment variables
+/// set its size and seed, and how its results are named.
 pub struct Campaign {
     /// Set in a worker: `seed:start:count:dir`.
     pub worker_env: &'static str,
     /// The `#[test]` that calls [`worker`].
     pub worker_test: &'static str,
+    /// The variable with the number of mutants, and its default (what CI runs).
+    pub mutants_env: (&'static str, u64),
+    /// The variable with the seed (default 1).
+    pub seed_env: &'static str,
+    /// Prefix of the work directory under `target/` and of the summary line.
+    pub name: &'static str,
+    /// What an accepted mutant went through, for the summary line.
+    pub accepted: &'static str,
+    /// At least one mutant in this many must be accepted, or the run tested only the
+    /// front end; and the assertion's words for that.
+    pub accepted_at_least: (u64, &'static str),
+    /// The mutants' name in the failure message.
+    pub what: &'static str,
+    /// A saved finding's file name before `-{index}`, and its extension.
+    pub finding_file: (&'static str, &'static str),
 }
 
 /// The worker: runs its range of mutants, writing the index about to run to `dir/progress`
@@ -317,37 +332,54 @@ pub fn run(c: &Campaign, seed: u64, mutants: u64, work: &Path) -> (Vec<String>, 
     (results.into_iter().flat_map(|r| r.0).collect(), accepted)
 }
 
-/// Fails the test if there are findings, with every finding's input saved under
-/// `target/fuzz-findings/` as `file(index)` (the mutant `input(index)`), so that it can be
-/// reproduced; `what` names the mutants in the message.
-pub fn fail_on_findings(
-    findings: &[String],
-    what: &str,
-    seed: u64,
-    mutants: u64,
-    file: impl Fn(u64) -> String,
-    input: impl Fn(u64) -> String,
-) {
+/// The campaign's test (does nothing in a worker): its mutants on two workers, a summary on
+/// standard error; it fails if too few mutants were accepted, or on any finding, with every
+/// finding's input saved under `target/fuzz-findings/` so that it can be reproduced.
+pub fn drive(c: &Campaign, mutant: impl Fn(u64, u64) -> (String, String)) {
+    if std::env::var(c.worker_env).is_ok() {
+        return;
+    }
+    let mutants = env_number(c.mutants_env.0, c.mutants_env.1);
+    let seed = env_number(c.seed_env, 1);
+    let target = Path::new(env!("CARGO_MANIFEST_DIR")).join("target");
+    let work = target.join(format!("{}-work-{}", c.name, std::process::id()));
+    let (findings, accepted) = run(c, seed, mutants, &work);
+    eprintln!(
+        "{}: {mutants} mutants of seed {seed}, {accepted} {}, {} findings",
+        c.name,
+        c.accepted,
+        findings.len()
+    );
+    let (per, words) = c.accepted_at_least;
+    assert!(
+        accepted * per > mutants,
+        "only {accepted} of {mutants} mutants {words}"
+    );
     if findings.is_empty() {
         return;
     }
-    let saved = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-findings");
+    let saved = target.join("fuzz-findings");
     std::fs::create_dir_all(&saved).expect("a findings directory");
-    for f in findings {
+    let (stem, ext) = c.finding_file;
+    for f in &findings {
         if let Some(i) = f.split('\t').next().and_then(|i| i.parse::<u64>().ok()) {
-            let _ = std::fs::write(saved.join(file(i)), input(i));
+            let _ = std::fs::write(
+                saved.join(format!("{stem}{seed}-{i}.{ext}")),
+                mutant(seed, i).1,
+            );
         }
     }
     panic!(
-        "{} of {mutants} {what} (seed {seed}) found problems; inputs in {}:\n{}",
+        "{} of {mutants} {} (seed {seed}) found problems; inputs in {}:\n{}",
         findings.len(),
+        c.what,
         saved.display(),
         findings.join("\n")
     );
 }
 
 /// A number from the environment, or `default`.
-pub fn env_number(name: &str, default: u64) -> u64 {
+fn env_number(name: &str, default: u64) -> u64 {
     std::env::var(name)
         .ok()
         .and_then(|v| v.parse().ok())
