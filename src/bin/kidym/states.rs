@@ -236,12 +236,12 @@ pub fn number(v: f64) -> String {
 
 /// Rejects non-finite results (a state beyond f64 or outside the model's domain), naming
 /// the file, the line and the output columns that are not finite.
-fn finite(values: &[f64], columns: &[String], rows: &Rows) -> Result<(), Failure> {
+fn finite(values: &[f64], columns: &[impl AsRef<str>], rows: &Rows) -> Result<(), Failure> {
     let bad: Vec<String> = values
         .iter()
         .zip(columns)
         .filter(|(v, _)| !v.is_finite())
-        .map(|(v, c)| format!("`{c}` = {v}"))
+        .map(|(v, c)| format!("`{}` = {v}", c.as_ref()))
         .collect();
     if bad.is_empty() {
         return Ok(());
@@ -289,7 +289,7 @@ pub fn fk(model: &Path, states: &Path, body: Option<&str>) -> Result<String, Fai
         let q = q?;
         let all = interp.call("body_poses", &[&q]).unwrap_or_default();
         let pose = &all[7 * b.index()..7 * b.index() + 7];
-        finite(pose, &POSE_COLUMNS.map(String::from), &rows)?;
+        finite(pose, &POSE_COLUMNS, &rows)?;
         out.push_str(
             &pose
                 .iter()
