@@ -36,9 +36,9 @@ pub fn import(
 /// gives it for a model that names the URDF in `[model] urdf`, instead of a model file
 /// written only to be refused.
 fn refused_by_check(urdf_path: &Path, text: &str) -> Result<(), Failure> {
-    if kidym::compiler::compile("imported.toml", text).is_ok() {
+    let Err(direct) = kidym::compiler::compile("imported.toml", text) else {
         return Ok(());
-    }
+    };
     let dir = urdf_path.parent().unwrap_or(Path::new(""));
     let file = urdf_path
         .file_name()
@@ -50,10 +50,7 @@ fn refused_by_check(urdf_path: &Path, text: &str) -> Result<(), Failure> {
     let message = match kidym::compiler::compile_bytes_in(&shown, wrapper.as_bytes(), dir) {
         Err(d) => d.render(),
         // not expected: the two paths build the same model; say what check said
-        Ok(_) => match kidym::compiler::compile("imported.toml", text) {
-            Err(d) => d.render(),
-            Ok(_) => return Ok(()),
-        },
+        Ok(_) => direct.render(),
     };
     Err(Failure(format!(
         "{message}\n  = note: `kidym import` writes only a model that `kidym check` accepts"
