@@ -84,16 +84,11 @@ pub fn check_pose<S: Scalar>(pose: &Pose<S>) -> Result<(), IkError> {
     if !(finite && q.iter().all(|x| x.is_finite())) {
         return Err(IkError::NotFinite);
     }
-    // finite parts whose squares overflow (1e200) or underflow (1e-300): the norm scaled
-    // by the largest part, so that the message gives it
-    let m = q.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let norm = if m == 0.0 {
-        0.0
-    } else {
-        let s = q.map(|x| x / m);
-        m * libm::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + s[3] * s[3])
-    };
-    Err(IkError::NotUnitQuaternion { norm })
+    // finite parts whose squares overflow (1e200) or underflow (1e-300): the norm scaled,
+    // so that the message gives it
+    Err(IkError::NotUnitQuaternion {
+        norm: scaled_norm(q),
+    })
 }
 
 /// The result of a closed-form solution. An excess above `reach_tolerance`
@@ -211,14 +206,15 @@ fn beyond_max_rate(r: [f64; 2]) -> bool {
 /// closed forms overflow, from ~1e154 m on).
 const FAR: f64 = 1e100;
 
-/// `|v|` without overflow or underflow of the squares.
-fn scaled_norm(v: [f64; 3]) -> f64 {
+/// `|v|` without overflow or underflow of the squares (a position, a quaternion).
+fn scaled_norm<const N: usize>(v: [f64; N]) -> f64 {
     let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if m == 0.0 || !m.is_finite() {
         return m;
     }
-    let s = v.map(|x| x / m);
-    m * libm::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])
+    // summed from the first square on, as `s0² + s1² + …` is
+    let sum = v.iter().map(|x| x / m).fold(0.0, |a, s| a + s * s);
+    m * libm::sqrt(sum)
 }
 
 /// `x + 2πk` inside `range` and nearest to `near` (or nearest to `near` if none fits).
