@@ -45,19 +45,24 @@ pub fn import(file: &str, source: &str, opts: &Options) -> Result<Mapped, Diagno
     }
 }
 
+/// The diagnostic for a URDF file that is not UTF-8 (`kidym import`, `[model] urdf`).
+pub(crate) fn not_utf8(name: &str, bytes: &[u8], e: &std::str::Utf8Error) -> Diagnostics {
+    crate::compile::not_utf8_text(
+        "URDF file",
+        name,
+        bytes,
+        e,
+        "a URDF is read as UTF-8: save the file as UTF-8 (for a Latin-1 file: `iconv -f latin1 -t utf-8 in.urdf > out.urdf`), or replace the character",
+    )
+}
+
 /// Reads and imports a URDF file.
 pub fn import_file(path: &std::path::Path, opts: &Options) -> Result<Mapped, Diagnostics> {
     let name = path.display().to_string();
     match crate::input::read_file(path) {
         Ok(bytes) => match std::str::from_utf8(&bytes) {
             Ok(text) => import(&name, text, opts),
-            Err(e) => Err(crate::compile::not_utf8_text(
-                "URDF file",
-                &name,
-                &bytes,
-                &e,
-                "a URDF is read as UTF-8: save the file as UTF-8 (for a Latin-1 file: `iconv -f latin1 -t utf-8 in.urdf > out.urdf`), or replace the character",
-            )),
+            Err(e) => Err(not_utf8(&name, &bytes, &e)),
         },
         Err(e) => Err(Diagnostics::new(
             &name,

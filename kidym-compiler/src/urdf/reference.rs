@@ -216,13 +216,7 @@ pub fn splice(file: &str, source: &str, dir: &Path) -> Result<Option<Spliced>, D
     let text = match std::str::from_utf8(&bytes) {
         Ok(t) => t,
         Err(e) => {
-            return Err(crate::compile::not_utf8_text(
-                "URDF file",
-                &urdf_name,
-                &bytes,
-                &e,
-                "a URDF is read as UTF-8: save the file as UTF-8, or replace the character",
-            ));
+            return Err(super::not_utf8(&urdf_name, &bytes, &e));
         }
     };
     let mapped = import(&urdf_name, text, &Options::default())?;
